@@ -9,7 +9,7 @@ target_include_directories(navbox_lr_ins PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbox_lr_ins PUBLIC Eigen3::Eigen)
 navbox_target_defaults(navbox_lr_ins)
 
-foreach(room executive link app)
+foreach(room executive control link app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -7,6 +7,8 @@ add_subdirectory(bench)
 add_subdirectory(sim)
 
 # Rooms added by the navbox-rt issue; each is skipped until it has a CMakeLists.txt.
+add_subdirectory(unit/control)
+add_subdirectory(unit/vehicle)
 foreach(dir unit/executive unit/hal_linux unit/board unit/drivers integration rt wcet latency)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -25,3 +25,5 @@ if(COMMAND navbox_target_defaults)
 endif()
 
 add_subdirectory(devices)
+add_subdirectory(vehicle)
+add_subdirectory(mission)

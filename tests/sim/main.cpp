@@ -1,4 +1,5 @@
-// navbox-sim: the LR-INS estimation scenarios of the thesis in virtual time.
+// navbox-sim: the LR-INS estimation scenarios and the closed-loop missions of the
+// thesis in virtual time.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -24,6 +25,13 @@ usage:
       covariance bounds (default 24 h).
   navbox-sim precision [--hours H] [--seed N] [--json FILE]
       The landmark flight four ways: LR-UD float/double, naive dense EKF float/double.
+  navbox-sim fly [--mission NAME] [--seed N] [--seeds N] [--no-observer] [--json FILE] [--plot FILE.png]
+      Flight-control issue: a mission flown closed loop on the LR-INS estimate (simulated
+      quadrotor, autopilot behind the mock CAN bus, the real autopilot-link driver).
+      Missions: square, window, gusts, failsafe (odometry dies), failsafe-fusion (the
+      fusion dies), disturbance (2 m/s^2 step, also run without the observer), switch
+      (a reference switch in flight, compared with the same flight without it).
+      --seeds N flies seeds N..N+N-1 and reports the worst; exit status 1 on any crash.
 
 Progress goes to stderr, the summary to stdout.
 )";
@@ -47,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "montecarlo") return navbox::sim::command_montecarlo(argc, argv);
     if (command == "lr24h") return navbox::sim::command_lr24h(argc, argv);
     if (command == "precision") return navbox::sim::command_precision(argc, argv);
+    if (command == "fly") return navbox::sim::command_fly(argc, argv);
     std::fprintf(stderr, "navbox-sim: unknown command '%s' (see navbox-sim --help)\n", command.c_str());
     return 2;
   } catch (const std::invalid_argument& e) {

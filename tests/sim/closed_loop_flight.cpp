@@ -1,0 +1,348 @@
+#include "tests/sim/closed_loop_flight.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "drivers/autopilot_can/autopilot_link.hpp"
+#include "hal/mock/devices/can/mock_can_bus.hpp"
+#include "hal/mock/devices/can/simulated_autopilot.hpp"
+#include "hal/mock/mission/script_runner.hpp"
+#include "hal/mock/vehicle/simulated_quadrotor.hpp"
+#include "hal/mock/world/baro_model.hpp"
+#include "hal/mock/world/camera_trigger.hpp"
+#include "hal/mock/world/filter_imu_noise.hpp"
+#include "hal/mock/world/imu_model.hpp"
+#include "hal/mock/world/initial_estimate.hpp"
+#include "hal/mock/world/keyframe_vo_sensor.hpp"
+#include "hal/mock/world/seed_streams.hpp"
+#include "rt_core/control/flight_control.hpp"
+#include "rt_core/estimation/lr_ins.hpp"
+#include "tests/unit/alloc_counter.hpp"
+
+namespace navbox::sim {
+
+namespace {
+
+using control::FlightState;
+using estimation::kPos;
+using estimation::kVel;
+
+constexpr int kControlEvery = 10;  // 1 kHz truth and IMU, 100 Hz filter and control
+constexpr double kVoLivelinessLease_s = 0.2;  // rt_core/link/QOS.md
+
+/// Where the filter's current navigation frame lies in the world frame of
+/// the truth (it moves at each reference switch): x_world = r x + p.
+struct FrameInWorld {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  [[nodiscard]] Eigen::Vector3d position(const Eigen::Vector3d& x) const { return r * x + p; }
+  /// After a switch x_old = r_apply x_new + p_ref.
+  void compose(const Eigen::Matrix3d& r_apply, const Eigen::Vector3d& p_ref) {
+    p = r * p_ref + p;
+    r = r * r_apply;
+  }
+};
+
+/// Everything of the simulated world and the RT core's estimator, wired as
+/// navbox-rt wires them.
+struct Rig {
+  explicit Rig(const FlyConfig& config, const Mission& mission)
+      : vehicle(vehicle_options(mission), derive_seed(config.seed, 200)),
+        imu(ImuNoise::adis16407(), 1e9 / double(vehicle.dt_ns()), derive_seed(config.seed, 101)),
+        trigger(CameraTriggerOptions{.rate_hz = config.camera_hz}),
+        vo(vo_options(config), derive_seed(config.seed, 102)),
+        baro(BaroOptions{}, derive_seed(config.seed, 103)),
+        bus(2),
+        link(bus.endpoint(0)),
+        autopilot(bus.endpoint(1)),
+        filter(std::make_unique<estimation::LrIns<double>>(filter_options(config))) {}
+
+  static SimulatedQuadrotorOptions vehicle_options(const Mission& m) {
+    SimulatedQuadrotorOptions o;
+    o.wind = m.wind;
+    return o;
+  }
+  static KeyframeVoOptions vo_options(const FlyConfig& c) {
+    KeyframeVoOptions o = KeyframeVoOptions::paper3();
+    o.delay_ns = std::int64_t(c.vo_delay_s * 1e9);
+    o.noise_factor_enabled = false;  // the base noise of Paper 3 §5.1, constant
+    return o;
+  }
+  static estimation::LrInsOptions filter_options(const FlyConfig& c) {
+    estimation::LrInsOptions o;
+    o.imu = filter_imu_noise(ImuNoise::adis16407());
+    o.camera = default_camera_extrinsics();
+    o.odometry[0].line = 0;
+    o.odometry[0].max_delay_s = c.vo_delay_s + 1.0 / c.camera_hz + 0.05;
+    return o;
+  }
+
+  SimulatedQuadrotor vehicle;
+  ImuModel imu;
+  CameraTrigger trigger;
+  KeyframeVoSensor vo;
+  BaroModel baro;
+  mock::MockCanBus bus;
+  drivers::AutopilotLink link;
+  mock::SimulatedAutopilot autopilot;
+  std::unique_ptr<estimation::LrIns<double>> filter;
+};
+
+control::AttitudeThrustCommand to_control(const drivers::autopilot_can::AttitudeThrustSetpoint& s) {
+  return {.roll_rad = s.roll_rad, .pitch_rad = s.pitch_rad, .yaw_rate_radps = s.yaw_rate_radps,
+          .thrust_fraction = s.thrust_fraction};
+}
+drivers::autopilot_can::AttitudeThrustSetpoint to_setpoint(const control::AttitudeThrustCommand& c) {
+  return {.roll_rad = c.roll_rad, .pitch_rad = c.pitch_rad, .yaw_rate_radps = c.yaw_rate_radps,
+          .thrust_fraction = c.thrust_fraction};
+}
+
+control::EstimateSample estimate_of(const estimation::LrIns<double>& f, const estimation::ImuSample& imu) {
+  const auto& x = f.state();
+  control::EstimateSample e;
+  e.t_s = double(f.time_ns()) * 1e-9;
+  e.p_nav_m = x.p_nav_body_m;
+  e.v_nav_mps = x.v_nav_body_mps;
+  e.q_nav_body = x.q_nav_body;
+  e.a_nav_mps2 = x.q_nav_body * (imu.f_body_mps2 - x.accel_bias_mps2) + f.gravity_nav();
+  return e;
+}
+
+}  // namespace
+
+FlyResult run_fly(const FlyConfig& config) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Mission mission = make_mission(config.mission, control::VehicleParameters{}.mass_kg);
+  FlyResult result;
+  result.mission = mission.name;
+  Rig rig(config, mission);
+  if (!rig.link.start().ok() || !rig.autopilot.start().ok()) {
+    throw std::runtime_error("the simulated CAN segment refused the autopilot protocol's filters");
+  }
+
+  control::FlightControlOptions options;
+  options.gains.observer_enabled = config.observer;
+  control::FlightControl fc(options);
+  ScriptRunner script(mission);
+
+  estimation::InitialSigmas sigma;
+  sigma.pos_m = 1e-3;
+  sigma.vel_mps = 0.01;
+  sigma.att_rad = 0.01;
+  sigma.accel_bias_mps2 = rig.imu.noise().accel_bias_init_sigma_mps2;
+  sigma.gyro_bias_radps = rig.imu.noise().gyro_bias_init_sigma_radps;
+
+  bool fusion_running = false, fusion_dead = false, odometry_dead = false;
+  double last_cycle_t_s = 0.0, last_odometry_t_s = 0.0;
+  std::uint64_t odometry_accepted = 0, odometry_rejected = 0;
+  std::size_t next_event = 0;
+  double failure_t_s = -1.0, disturbance_t_s = -1.0;
+  Eigen::Vector3d hover_point = Eigen::Vector3d::Zero();
+  FrameInWorld frame;
+  estimation::ImuSample last_imu{};
+  bool have_altitude = false;
+  double raw_altitude_m = 0.0;
+  FlightState last_state = FlightState::kPreparation;
+  result.states.emplace_back(control::flight_state_name(last_state));
+  result.timeline.emplace_back(0.0, control::flight_state_name(last_state));
+  double sum_track2 = 0.0, sum_est2 = 0.0;
+  std::size_t n_track = 0, n_est = 0;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  double emergency_done_t_s = -1.0;
+  std::vector<std::pair<double, double>> disturbance_tail;  // (t, |truth - hover|)
+  const VehicleEnvelope envelope;
+
+  std::uint32_t touchdowns = 0;
+  for (long long tick = 1;; ++tick) {
+    const std::int64_t now_ns = rig.vehicle.state().t_ns + rig.vehicle.dt_ns();
+    const double t_s = double(now_ns) * 1e-9;
+    // The world: events, the autopilot (protocol + attitude loop), the vehicle.
+    while (next_event < mission.events.size() && config.events && mission.events[next_event].t_s <= t_s) {
+      const MissionEvent& ev = mission.events[next_event++];
+      switch (ev.kind) {
+        case MissionEvent::Kind::kDisturbanceStep:
+          rig.vehicle.set_external_force_nav(ev.force_nav_n);
+          disturbance_t_s = t_s;
+          hover_point = frame.position(fc.reference().p_nav_m);
+          break;
+        case MissionEvent::Kind::kOdometryFailure:
+          odometry_dead = true;
+          failure_t_s = t_s;
+          break;
+        case MissionEvent::Kind::kFusionFailure:
+          fusion_dead = true;
+          failure_t_s = t_s;
+          break;
+        case MissionEvent::Kind::kReferenceSwitch:
+          (void)rig.filter->request_switch_to_current_pose(estimation::SwitchRotation::kYawOnly);
+          break;
+      }
+    }
+    rig.autopilot.step(now_ns);
+    const TruthState& truth = rig.vehicle.step(to_control(rig.autopilot.applied_command()));
+    if (rig.vehicle.touchdowns() != touchdowns) {  // the hardest contact of the flight counts
+      touchdowns = rig.vehicle.touchdowns();
+      result.touchdown_speed_mps = std::max(result.touchdown_speed_mps, rig.vehicle.touchdown_speed_mps());
+    }
+    min_clearance = std::min(min_clearance, mission.obstacles.clearance_m(truth.p_nav_body_m, envelope));
+
+    // Sensors into the fusion (Table 1: the fusion runs from powered off on).
+    last_imu = rig.imu.measure(truth);
+    const auto trig = rig.trigger.update(rig.vehicle.previous(), truth);
+    if (trig) rig.vo.on_trigger(*trig, *rig.trigger.truth_at(trig->seq));
+    const auto baro = rig.baro.update(truth);
+    if (baro) {
+      have_altitude = true;
+      raw_altitude_m = baro->height_m;
+    }
+    const bool feed = fusion_running && !fusion_dead;
+    if (feed) {
+      (void)rig.filter->add_imu(last_imu);
+      if (trig) (void)rig.filter->add_trigger(*trig);
+      if (baro) (void)rig.filter->add_baro(*baro);
+    }
+    while (auto d = rig.vo.poll(truth.t_ns)) {
+      if (!feed || odometry_dead) continue;
+      (void)rig.filter->add_delta_pose(*d);
+    }
+    if (tick % kControlEvery != 0) continue;
+
+    // The filter cycle (100 Hz), then the control period.
+    if (feed) {
+      const auto accepted_before = rig.filter->counters().delta_pose_updates;
+      const auto gated_before = rig.filter->rejections()[estimation::Rejection::kGateOutlier];
+      rig.filter->cycle();
+      last_cycle_t_s = t_s;
+      const auto accepted = rig.filter->counters().delta_pose_updates - accepted_before;
+      odometry_accepted += accepted;
+      odometry_rejected += rig.filter->rejections()[estimation::Rejection::kGateOutlier] - gated_before;
+      if (accepted > 0) last_odometry_t_s = t_s;
+      if (auto sw = rig.filter->take_switch_event()) {
+        fc.on_reference_switch(sw->r_apply, sw->p_ref_nav_m);
+        frame.compose(sw->r_apply, sw->p_ref_nav_m);
+      }
+    }
+    control::FlightControlInputs in;
+    control::FusionHealthSample& health = in.fusion;
+    health.t_s = t_s;
+    if (fusion_running) {
+      health.estimate = estimate_of(*rig.filter, last_imu);
+      const auto& cov = rig.filter->covariance();
+      double var_p = 0.0, var_v = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        var_p = std::max(var_p, cov.covariance(kPos + i, kPos + i));
+        var_v = std::max(var_v, cov.covariance(kVel + i, kVel + i));
+      }
+      health.sigma_p_m = std::sqrt(var_p);
+      health.sigma_v_mps = std::sqrt(var_v);
+    }
+    health.last_filter_cycle_t_s = last_cycle_t_s;
+    health.last_imu_t_s = t_s;  // the IMU itself keeps sampling (navbox-rt: the imu thread)
+    // A dead VO process is seen when its DDS liveliness lease lapses (QOS.md).
+    health.odometry_alive = !(odometry_dead && t_s - failure_t_s >= kVoLivelinessLease_s);
+    health.odometry_accepted = odometry_accepted;
+    health.odometry_rejected = odometry_rejected;
+    rig.link.poll(now_ns);
+    health.autopilot_link_lost = rig.link.link_state().state == drivers::LinkState::kLost;
+    in.altitude_fresh = have_altitude;
+    in.raw_altitude_m = raw_altitude_m;
+    have_altitude = false;
+
+    script.step(fc, t_s);
+    control::AttitudeThrustCommand cmd;
+    {
+      const test::AllocationScope scope;
+      cmd = fc.step(in, 1.0 / 100.0);
+      (void)rig.link.send_setpoint(to_setpoint(cmd));
+      if (t_s > 3.0) result.control_allocations += scope.allocations();
+    }
+
+    // Table 1: powered off starts the fusion (the vehicle is at rest).
+    const FlightState state = fc.state();
+    if (!fusion_running && state != FlightState::kPreparation) {
+      rig.filter->initialize(initial_estimate(truth, sigma, derive_seed(config.seed, 104)), truth.t_ns, sigma);
+      fusion_running = true;
+      last_cycle_t_s = last_odometry_t_s = t_s;
+    }
+    if (state != last_state) {
+      result.states.emplace_back(control::flight_state_name(state));
+      result.timeline.emplace_back(t_s, control::flight_state_name(state));
+      if (state == FlightState::kEmergencyLanding && failure_t_s >= 0.0 && result.emergency_latency_s < 0.0) {
+        result.emergency_latency_s = t_s - failure_t_s;
+      }
+      if (last_state == FlightState::kEmergencyLanding) emergency_done_t_s = t_s;
+      last_state = state;
+    }
+    if (const auto f = fc.last_failure(); f && result.failures.empty()) result.failures.emplace_back(control::fusion_failure_name(*f));
+
+    // Metrics, in the world frame of the truth.
+    const Eigen::Vector3d p_est_w = frame.position(in.fusion.estimate.p_nav_m);
+    const Eigen::Vector3d p_ref_w = frame.position(fc.reference().p_nav_m);
+    const bool flying = state == FlightState::kFlying;
+    if (flying) {
+      const double e = (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm();
+      sum_track2 += e * e;
+      ++n_track;
+      result.tracking_max_m = std::max(result.tracking_max_m, e);
+      result.max_truth_deviation_m = std::max(result.max_truth_deviation_m, (p_ref_w - truth.p_nav_body_m).norm());
+    }
+    if (fusion_running && failure_t_s < 0.0 && control::activation(state).fusion) {
+      sum_est2 += (p_est_w - truth.p_nav_body_m).squaredNorm();
+      ++n_est;
+    }
+    if (disturbance_t_s >= 0.0 && flying) {
+      const double d = (truth.p_nav_body_m - hover_point).norm();
+      result.disturbance_max_deviation_m = std::max(result.disturbance_max_deviation_m, d);
+      // The steady state is the controller's: reference against estimate.
+      disturbance_tail.emplace_back(t_s, (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm());
+    }
+    result.truth_track.push_back({truth.p_nav_body_m.x(), truth.p_nav_body_m.y(), truth.p_nav_body_m.z()});
+    if (config.record) {
+      FlySeries& s = result.series;
+      s.t_s.push_back(t_s);
+      s.state.push_back(double(int(state)));
+      s.tracking_error_m.push_back(flying ? (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm()
+                                          : std::numeric_limits<double>::quiet_NaN());
+      s.estimate_error_m.push_back(fusion_running ? (p_est_w - truth.p_nav_body_m).norm()
+                                                  : std::numeric_limits<double>::quiet_NaN());
+      s.thrust.push_back(cmd.thrust_fraction);
+      s.clearance_m.push_back(mission.obstacles.clearance_m(truth.p_nav_body_m, envelope));
+      for (int i = 0; i < 3; ++i) {
+        s.p_true[std::size_t(i)].push_back(truth.p_nav_body_m(i));
+        s.p_est[std::size_t(i)].push_back(p_est_w(i));
+        s.p_ref[std::size_t(i)].push_back(p_ref_w(i));
+      }
+    }
+
+    const bool after_emergency = emergency_done_t_s >= 0.0 && t_s > emergency_done_t_s + 1.0;
+    if ((script.finished() && state == FlightState::kPoweredOff) || after_emergency || t_s >= mission.timeout_s) {
+      result.mission_complete = script.finished();
+      result.refusals = script.refusals();
+      result.flight_s = t_s;
+      break;
+    }
+  }
+  if (!disturbance_tail.empty()) {
+    const double t_end = disturbance_tail.back().first;
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const auto& [t, d] : disturbance_tail) {
+      if (t >= t_end - 2.0) {
+        sum += d;
+        ++n;
+      }
+    }
+    result.disturbance_final_error_m = sum / double(n);
+  }
+  result.tracking_rms_m = n_track ? std::sqrt(sum_track2 / double(n_track)) : 0.0;
+  result.estimate_rms_m = n_est ? std::sqrt(sum_est2 / double(n_est)) : 0.0;
+  result.min_clearance_m = min_clearance;
+  result.crashed = min_clearance < 0.0 || result.touchdown_speed_mps > 2.0;
+  for (int i = 0; i < 3; ++i) result.final_truth_p_m[i] = rig.vehicle.state().p_nav_body_m(i);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace navbox::sim
