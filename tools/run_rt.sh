@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # The main job on the mock HAL: installs missing dependencies, builds
 # navbox-rt and navbox-vo (release preset), starts the simulated VO process
-# and runs navbox-rt on the pc-sim board in real time: the thesis' flight
-# with the simulated ADIS16407, camera trigger line and world inside
-# navbox-rt, delta poses from navbox-vo over Cyclone DDS (loopback). Prints a
-# health line each second and the per-thread report; writes out/rt.json.
-#   tools/run_rt.sh                 # 60 s
-#   tools/run_rt.sh --duration 300  # the whole flight; extra args go to navbox-rt
+# and runs navbox-rt on the pc-sim board in real time: the simulated
+# quadrotor flies the square mission closed loop on navbox-rt's own estimate
+# (the control thread's position controller and state machine through the
+# real autopilot-link driver and the mock CAN bus), with the simulated
+# ADIS16407, camera trigger line and world inside navbox-rt, and delta poses
+# from navbox-vo over Cyclone DDS (loopback). Prints a health line each
+# second, the flight's transitions and the per-thread report; writes
+# out/rt.json.
+#   tools/run_rt.sh                        # the square mission (about 50 s)
+#   tools/run_rt.sh --mission window       # another mission (navbox-rt --help)
+#   tools/run_rt.sh --duration 60          # replay the thesis flight instead; extra args go to navbox-rt
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "${repo_root}"
@@ -21,7 +26,7 @@ if [[ "$(id -u)" -ne 0 ]]; then
   echo "not root: SCHED_FIFO and mlockall will be refused, running best-effort" >&2
   rt_args+=(--best-effort)
 fi
-if [[ $# -eq 0 ]]; then set -- --duration 60; fi
+if [[ $# -eq 0 ]]; then set -- --mission square; fi
 mkdir -p out
 build/release/companion/vo/navbox-vo --source sim --domain "${domain}" --loopback --f 14.6 2> out/vo.log &
 vo_pid=$!

@@ -7,7 +7,9 @@ add_library(navbox_rt_app STATIC
   health_report.cpp
   imu_task.cpp
   link_task.cpp
+  mission_flight.cpp
   pc_sim_hardware.cpp
+  pc_sim_truth.cpp
   rt_options.cpp
   rt_process.cpp
   static_alignment.cpp
@@ -16,7 +18,8 @@ add_library(navbox_rt_app STATIC
 target_link_libraries(navbox_rt_app PUBLIC
   navbox_rt_core navbox_hal navbox_hal_linux navbox_board
   navbox_driver_adis164xx navbox_driver_camera_trigger navbox_driver_autopilot_can
-  navbox_mock_adis16407 navbox_mock_gpio navbox_mock_can navbox_sim_world
+  navbox_mock_adis16407 navbox_mock_gpio navbox_mock_can navbox_sim_world navbox_sim_missions
+  navbox_flight_control
   navbox_link Threads::Threads)
 navbox_target_defaults(navbox_rt_app)
 

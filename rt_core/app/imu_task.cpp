@@ -74,9 +74,23 @@ void ImuTask::step(std::int64_t t_ns) {
     fast.t_ns = predictor_.time_ns();
     fast.frame_id = predictor_.frame_id();
     fast.x = predictor_.state();
+    fast.a_nav_mps2 = fast.x.q_nav_body * (sample.f_body_mps2 - fast.x.accel_bias_mps2) + predictor_.gravity_nav();
     channels_.fast_state.write(fast);
   }
+  publish_altitude(t_ns, info.pressure_mbar);
   if (!channels_.imu_samples.try_push(sample)) channels_.imu_samples_drops.count();
+}
+
+void ImuTask::publish_altitude(std::int64_t t_ns, double pressure_mbar) {
+  // A new pressure sample shows as a new value (the sensor updates slower
+  // than the IMU); the first one is the datum.
+  if (!(pressure_mbar > 0.0) || pressure_mbar == last_pressure_mbar_) return;
+  last_pressure_mbar_ = pressure_mbar;
+  if (datum_mbar_ <= 0.0) datum_mbar_ = pressure_mbar;
+  altitude_.t_ns = t_ns;
+  ++altitude_.seq;
+  altitude_.height_m = estimation::barometric_height_m(pressure_mbar, datum_mbar_);
+  channels_.raw_altitude.write(altitude_);
 }
 
 }  // namespace navbox::app

@@ -3,7 +3,8 @@
 // reads one sample with the ADIS164xx driver, validates it (the driver's
 // counted rejections), runs one strapdown step of the output predictor,
 // publishes the 1 kHz direct state through a seqlock and hands the sample to
-// the filter thread. Never allocates or blocks on anything but its device.
+// the filter thread, and the barometric altitude of the chip's pressure
+// sensor (ADIS16407) to the control thread. Never allocates or blocks on anything but its device.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "hal/interfaces/gpio_edge_input.hpp"
 #include "rt_core/app/rt_channels.hpp"
 #include "rt_core/app/task_stats.hpp"
+#include "rt_core/estimation/barometric_height.hpp"
 #include "rt_core/estimation/output_predictor.hpp"
 
 namespace navbox::app {
@@ -52,7 +54,12 @@ class ImuTask {
   hal::Clock& clock_;
   RtChannels& channels_;
   ImuTaskOptions options_;
+  void publish_altitude(std::int64_t t_ns, double pressure_mbar);
+
   estimation::OutputPredictor<128> predictor_;
+  double last_pressure_mbar_ = 0.0;
+  double datum_mbar_ = 0.0;
+  RawAltitude altitude_{};
   TaskStats stats_;
   ImuTaskCounters counters_;
 };

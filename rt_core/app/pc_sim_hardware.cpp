@@ -4,6 +4,7 @@
 
 #include "hal/mock/world/camera_geometry.hpp"
 #include "hal/mock/world/seed_streams.hpp"
+#include "rt_core/estimation/barometric_height.hpp"
 
 namespace navbox::app {
 
@@ -32,29 +33,43 @@ void SimulatedImuBus::apply_pending() {
   if (!pending_.try_read(s)) return;  // the world is writing right now: the next transfer gets it
   applied_version_ = version;
   chip_.set_measurement(s.t_ns, s.omega_body_radps, s.f_body_mps2, kTemperatureC);
+  chip_.set_pressure_mbar(s.pressure_mbar);
 }
 
 PcSimHardware::PcSimHardware(const PcSimOptions& options)
     : options_(options),
-      flight_(options.seed, options.imu_rate_hz),
+      truth_(options.mission ? PcSimTruth(options.seed, options.imu_rate_hz, *options.mission)
+                             : PcSimTruth(options.seed, options.imu_rate_hz, options.start_s)),
       imu_model_(sim::ImuNoise::adis16407(), options.imu_rate_hz, sim::derive_seed(options.seed, 101)),
       camera_trigger_(sim::CameraTriggerOptions{options.trigger_line, options.camera_rate_hz,
-                                                std::int64_t(options.start_s * 1e9) + 50'000'000, 4096}),
+                                                truth_.state().t_ns + 50'000'000, 4096}),
       imu_bus_(chip_),
       data_ready_gpio_(one_line(options.data_ready_line), mock::TimeMode::kRealTime),
       trigger_gpio_(one_line(options.trigger_line), mock::TimeMode::kRealTime),
       can_(2, mock::MockCanBusOptions{mock::TimeMode::kRealTime, 64}),
-      autopilot_(can_.endpoint(1)) {
+      autopilot_(can_.endpoint(1)),
+      baro_rng_(sim::derive_seed(options.seed, 103)) {
   (void)autopilot_.start();
-  while (flight_.time_s() < options.start_s - 0.5 * double(flight_.dt_ns()) * 1e-9) (void)flight_.step();
-  start_ns_ = flight_.state().t_ns;
+  start_ns_ = truth_.state().t_ns;
+  next_baro_ns_ = start_ns_;
+}
+
+void PcSimHardware::sample_pressure(const sim::TruthState& truth) {
+  if (truth.t_ns < next_baro_ns_) return;  // the sensor holds its last conversion
+  next_baro_ns_ += std::llround(1e9 / options_.baro_rate_hz);
+  const double h_m = truth.p_nav_body_m.z() + options_.baro_sigma_m * baro_normal_(baro_rng_);
+  pressure_mbar_ = estimation::barometric_pressure_mbar(h_m, kDatumPressure_mbar);
 }
 
 void PcSimHardware::tick(RtChannels& channels) {
-  const sim::TruthState& truth = flight_.step();
+  const drivers::autopilot_can::AttitudeThrustSetpoint a = autopilot_.applied_command();
+  const sim::TruthState& truth = truth_.step(
+      {.roll_rad = a.roll_rad, .pitch_rad = a.pitch_rad, .yaw_rate_radps = a.yaw_rate_radps,
+       .thrust_fraction = a.thrust_fraction});
   const std::int64_t t_ns = to_monotonic_ns(truth.t_ns);
   const estimation::ImuSample m = imu_model_.measure(truth);
-  imu_bus_.publish({t_ns, m.omega_body_radps, m.f_body_mps2});
+  sample_pressure(truth);
+  imu_bus_.publish({t_ns, m.omega_body_radps, m.f_body_mps2, pressure_mbar_});
   data_ready_gpio_.inject_edge(t_ns, options_.data_ready_line, hal::Edge::kRising);  // the chip's DIO1
 
   TruthSample sample;
@@ -62,11 +77,11 @@ void PcSimHardware::tick(RtChannels& channels) {
   sample.p_nav_body_m = truth.p_nav_body_m;
   sample.v_nav_body_mps = truth.v_nav_body_mps;
   sample.q_nav_body = truth.q_nav_body;
-  sample.phase = flight_.phase_name(flight_.time_s());
+  sample.phase = truth_.phase();
   channels.truth.write(sample);
   autopilot_.step(t_ns);
 
-  if (const auto exposure = camera_trigger_.update(flight_.previous(), truth)) {
+  if (const auto exposure = camera_trigger_.update(truth_.previous(), truth)) {
     estimation::TriggerEvent edge = *exposure;
     edge.t_ns = to_monotonic_ns(exposure->t_ns);
     trigger_gpio_.inject_exposure(edge);

@@ -1,8 +1,11 @@
 // The simulated hardware of the pc-sim board (DESIGN.md "The mock HAL": on
 // pc-sim the world lives inside navbox-rt, as in ArduPilot's SITL). One tick
-// per IMU sample period, run by the world thread in real time: the thesis'
-// 300 s flight advances one step, the simulated ADIS16407 gets the new
-// measurement (its data-ready edge goes to the imu thread's GPIO line), a
+// per IMU sample period, run by the world thread in real time: the truth
+// (the thesis' 300 s flight, or with a mission the simulated quadrotor flown
+// by the autopilot's applied command, pc_sim_truth.hpp) advances one step, the simulated ADIS16407 gets the new
+// measurement and its pressure sensor the barometric pressure of the true
+// height (25 Hz, 0.3 m of noise) (its data-ready edge goes to the imu
+// thread's GPIO line), a
 // camera exposure becomes an edge on the trigger GPIO line, and the true
 // camera pose of the exposure goes to the link thread for the simulated VO
 // process, and the simulated autopilot behind the mock CAN bus runs its
@@ -16,6 +19,8 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <random>
 
 #include "hal/mock/devices/adis16407/adis16407_model.hpp"
 #include "hal/mock/devices/can/mock_can_bus.hpp"
@@ -23,7 +28,8 @@
 #include "hal/mock/devices/gpio/mock_gpio_edge_input.hpp"
 #include "hal/mock/world/camera_trigger.hpp"
 #include "hal/mock/world/imu_model.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "hal/mock/world/unit_normal.hpp"
+#include "rt_core/app/pc_sim_truth.hpp"
 #include "rt_core/app/rt_channels.hpp"
 #include "rt_core/executive/seqlock.hpp"
 
@@ -43,6 +49,11 @@ struct PcSimOptions {
   /// and the driver rejects those samples (start at 0 to see it).
   double start_s = 16.0;
   estimation::CameraExtrinsics camera{};
+  /// A mission: the vehicle is flown closed loop by navbox-rt (pc_sim_truth.hpp)
+  /// instead of the thesis flight being replayed; start_s and duration_s do not apply.
+  std::optional<sim::Mission> mission;
+  double baro_rate_hz = 25.0;  ///< the chip's pressure sensor (ADIS16407 BARO_OUT)
+  double baro_sigma_m = 0.3;   ///< its noise as a height (Paper 3 §5.1's barometer)
 };
 
 /// The simulated chip as the imu thread's SPI device. The world thread never
@@ -56,6 +67,7 @@ struct ChipSample {
   std::int64_t t_ns = 0;
   Eigen::Vector3d omega_body_radps = Eigen::Vector3d::Zero();
   Eigen::Vector3d f_body_mps2 = Eigen::Vector3d::Zero();
+  double pressure_mbar = 0.0;
 };
 
 }  // namespace navbox::app
@@ -92,12 +104,16 @@ class PcSimHardware {
   /// One tick (world thread). Publishes the truth into channels.truth and the
   /// exposure's camera pose into channels.sim_camera_poses.
   void tick(RtChannels& channels);
-  [[nodiscard]] bool finished() const { return flight_.finished() || flight_.time_s() >= options_.duration_s; }
-  [[nodiscard]] std::int64_t tick_period_ns() const { return flight_.dt_ns(); }
-  [[nodiscard]] double time_s() const { return flight_.time_s(); }
+  [[nodiscard]] bool finished() const { return truth_.finished(options_.duration_s); }
+  [[nodiscard]] std::int64_t tick_period_ns() const { return truth_.dt_ns(); }
+  [[nodiscard]] double time_s() const { return truth_.time_s(); }
 
   /// The true state at the start of the flown part (before its first tick).
-  [[nodiscard]] const sim::TruthState& truth() const { return flight_.state(); }
+  [[nodiscard]] const sim::TruthState& truth() const { return truth_.state(); }
+  /// Closed loop: the simulated vehicle (nullptr when the thesis flight is replayed).
+  [[nodiscard]] const sim::SimulatedQuadrotor* vehicle() const { return truth_.vehicle(); }
+  /// Read after the world thread stopped.
+  [[nodiscard]] const PcSimTruth& truth_source() const { return truth_; }
 
   // The devices the drivers are built on.
   [[nodiscard]] hal::SpiDevice& imu_spi() { return imu_bus_; }
@@ -114,8 +130,10 @@ class PcSimHardware {
   [[nodiscard]] std::uint64_t exposures() const { return exposures_.load(std::memory_order_relaxed); }
 
  private:
+  void sample_pressure(const sim::TruthState& truth);
+
   PcSimOptions options_;
-  sim::ThesisFlight flight_;
+  PcSimTruth truth_;
   sim::ImuModel imu_model_;
   sim::CameraTrigger camera_trigger_;
   sim::Adis16407Model chip_;
@@ -127,6 +145,11 @@ class PcSimHardware {
   std::int64_t t0_ns_ = 0;
   std::int64_t start_ns_ = 0;  ///< simulated time of the first flown tick's start
   std::atomic<std::uint64_t> exposures_{0};
+  std::mt19937_64 baro_rng_;
+  sim::UnitNormal baro_normal_;
+  std::int64_t next_baro_ns_ = 0;
+  double pressure_mbar_ = kDatumPressure_mbar;
+  static constexpr double kDatumPressure_mbar = 1013.25;
 };
 
 }  // namespace navbox::app

@@ -5,9 +5,11 @@
 // and one consumer thread, named next to it.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 
+#include "rt_core/control/flight_control.hpp"
 #include "rt_core/estimation/inputs.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 #include "rt_core/estimation/output_predictor.hpp"
@@ -23,6 +25,44 @@ struct FastState {
   std::int64_t t_ns = 0;
   std::uint32_t frame_id = 0;
   estimation::DirectState<double> x{};
+  /// Measured acceleration C_nav_body (f - b_a) + g of the last sample (the
+  /// disturbance observer's x_dd, eq. 50).
+  Eigen::Vector3d a_nav_mps2 = Eigen::Vector3d::Zero();
+};
+
+/// The raw barometric altitude of the IMU's pressure sensor (ADIS16407
+/// BARO_OUT) above its value at start-up, for the emergency descent.
+struct RawAltitude {
+  std::int64_t t_ns = 0;
+  std::uint64_t seq = 0;  ///< new pressure samples so far
+  double height_m = 0.0;
+};
+
+/// A command for the control thread's flight logic (operator / mission).
+struct FlightRequest {
+  std::uint64_t id = 0;
+  bool is_path = false;
+  control::FlightCommand command = control::FlightCommand::kFinishPreparation;
+  std::uint32_t waypoint_count = 0;
+  std::array<control::Waypoint, control::ReferenceGenerator::kMaxWaypoints> waypoints{};
+};
+
+/// The control thread's answer to one FlightRequest.
+struct FlightReply {
+  std::uint64_t id = 0;
+  control::PathCommandResult result{};
+};
+
+/// What the control thread publishes each period.
+struct ControlStatus {
+  std::int64_t t_ns = 0;
+  control::FlightState state = control::FlightState::kPreparation;
+  bool path_complete = false;
+  bool has_failure = false;
+  control::FusionFailure failure = control::FusionFailure::kNotFinite;
+  control::ReferenceSample reference{};
+  control::AttitudeThrustCommand command{};
+  double tracking_error_m = 0.0;  ///< |reference - estimate| while the loop is closed
 };
 
 /// What the filter thread publishes after each cycle for the health line.
@@ -37,6 +77,7 @@ struct FilterStatus {
   std::uint64_t rejections_total = 0;
   estimation::RejectionCounters rejections{};
   Eigen::Vector3d sigma_p_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_v_mps = Eigen::Vector3d::Zero();
   bool healthy = true;  ///< finite state and PSD covariance
 };
 
@@ -59,6 +100,10 @@ template <>
 struct navbox::executive::SeqlockPayload<navbox::app::FilterStatus> : std::true_type {};
 template <>
 struct navbox::executive::SeqlockPayload<navbox::app::TruthSample> : std::true_type {};
+template <>
+struct navbox::executive::SeqlockPayload<navbox::app::RawAltitude> : std::true_type {};
+template <>
+struct navbox::executive::SeqlockPayload<navbox::app::ControlStatus> : std::true_type {};
 
 namespace navbox::app {
 
@@ -96,6 +141,13 @@ struct RtChannels {
   executive::Seqlock<FastState> fast_state;
   executive::Seqlock<FilterStatus> filter_status;
   executive::Seqlock<TruthSample> truth;
+  // imu -> control: the barometric altitude (emergency descent).
+  executive::Seqlock<RawAltitude> raw_altitude;
+  // main -> control: flight commands and paths; control -> main: the answers.
+  executive::SpscRing<FlightRequest, 4> flight_requests;
+  executive::SpscRing<FlightReply, 4> flight_replies;
+  // control -> main, health line: the flight logic's state.
+  executive::Seqlock<ControlStatus> control_status;
 
   // Supervised sources: the imu thread beats per valid sample, the filter
   // thread per cycle and per delta pose it takes from the companion.

@@ -12,7 +12,7 @@ namespace {
 constexpr const char* kUsage = R"(navbox-rt - the real-time process of the navigation box
 
 usage: navbox-rt --board DIR [--duration S] [--best-effort] [--seed N] [--from S]
-                 [--domain ID] [--loopback] [--json FILE] [--quiet]
+                 [--mission NAME] [--domain ID] [--loopback] [--json FILE] [--quiet]
 
   --board DIR      board folder with board.conf (e.g. boards/pc-sim)
   --duration S     stop after S seconds (default: on SIGINT/SIGTERM, or at the
@@ -24,6 +24,12 @@ usage: navbox-rt --board DIR [--duration S] [--best-effort] [--seed N] [--from S
                    the flip: its 900 deg/s roll saturates the ADIS16407's
                    +-300 deg/s gyros, and the driver rejects those samples;
                    --from 0 flies it to show that)
+  --mission NAME   pc-sim: instead of replaying the thesis flight, fly a mission
+                   closed loop: the control thread flies the simulated
+                   quadrotor on the fusion's estimate through the autopilot
+                   link (square, window, gusts, disturbance, hop); the process
+                   ends when the mission is done. Failure injection is for
+                   navbox-sim fly; here, kill navbox-vo to see the failsafe.
   --domain ID      DDS domain id (default: the board's)
   --loopback       DDS on 127.0.0.1 only with unicast discovery
   --json FILE      write the final report (per-thread execution times,
@@ -78,6 +84,10 @@ std::optional<RtOptions> parse_rt_options(int argc, char** argv, int& exit_code)
       double d = 0.0;
       if (!v || !parse_number(v, d) || d < 0.0 || d >= 300.0) return fail("--from needs a time in [0, 300) s, got", v ? v : "nothing");
       o.from_s = d;
+    } else if (a == "--mission") {
+      const char* v = value();
+      if (!v) return fail("--mission needs a name, got", "nothing");
+      o.mission = v;
     } else if (a == "--domain") {
       const char* v = value();
       double d = 0.0;

@@ -13,6 +13,7 @@ struct RtOptions {
   bool best_effort = false; ///< run without SCHED_FIFO / mlockall, with a warning
   std::uint64_t seed = 1;   ///< pc-sim: the simulated world's seed
   double from_s = 16.0;     ///< pc-sim: where in the thesis flight to start (16: after the flip)
+  std::string mission;      ///< pc-sim: a mission flown closed loop instead of the thesis flight
   std::string json_file;
   bool quiet = false;       ///< no health line
   std::optional<std::uint32_t> domain_id;  ///< overrides the board's DDS domain

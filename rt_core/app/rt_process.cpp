@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,6 +28,7 @@
 #include "rt_core/app/health_report.hpp"
 #include "rt_core/app/imu_task.hpp"
 #include "rt_core/app/link_task.hpp"
+#include "rt_core/app/mission_flight.hpp"
 #include "rt_core/app/pc_sim_hardware.hpp"
 #include "rt_core/app/static_alignment.hpp"
 #include "rt_core/app/trigger_task.hpp"
@@ -131,6 +134,29 @@ int run_rt_process(const RtOptions& options) {
   }
   const hal::RtPolicy policy = options.best_effort ? hal::RtPolicy::kBestEffort : hal::RtPolicy::kStrict;
   const bool sim = b.hal_port == board::HalPort::kMock;
+  const control::FlightControlOptions flight_options;
+  std::optional<sim::Mission> mission;
+  if (!options.mission.empty()) {
+    if (!sim) {
+      std::fprintf(stderr, "navbox-rt: --mission flies the simulated vehicle of the pc-sim board only; board '%s' "
+                   "flies the real one (its missions come from the mission daemon)\n", b.name.c_str());
+      return 2;
+    }
+    try {
+      mission = sim::make_mission(options.mission, flight_options.vehicle.mass_kg);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "navbox-rt: --mission: %s\n", e.what());
+      return 2;
+    }
+    for (const sim::MissionEvent& e : mission->events) {
+      if (e.kind != sim::MissionEvent::Kind::kDisturbanceStep) {
+        std::fprintf(stderr, "navbox-rt: mission '%s' injects failures into the fusion, which only the virtual-time "
+                     "simulation can do (navbox-sim fly --mission %s); here, kill navbox-vo mid-flight to see the "
+                     "failsafe\n", mission->name.c_str(), mission->name.c_str());
+        return 2;
+      }
+    }
+  }
 
   // --- memory ------------------------------------------------------------------------------
   lx::MemoryLockReport lock_report;
@@ -161,6 +187,7 @@ int run_rt_process(const RtOptions& options) {
     p.trigger_line = b.trigger->gpio_lines.front();
     p.data_ready_line = b.imu->data_ready ? b.imu->data_ready->line : 1;
     p.camera = camera;
+    p.mission = mission;
     hardware = std::make_unique<PcSimHardware>(p);
     imu_spi = &hardware->imu_spi();
     data_ready = b.imu->data_ready ? &hardware->imu_data_ready() : nullptr;
@@ -272,8 +299,9 @@ int run_rt_process(const RtOptions& options) {
                    FilterTask::snapshot_of(*filter));
   TriggerTask trigger_task(capture, *trigger_gpio, clock, *channels, period_ns(1.0 / b.trigger->camera_rate_hz));
   FilterTask filter_task(*filter, clock, *channels, {period_ns(b.thread("filter").period_s)});
-  ControlTask control_task(clock, *channels, period_ns(b.thread("control").period_s), autopilot);
   LinkTask link_task(dds, clock, *channels);
+  ControlTask control_task(clock, *channels, period_ns(b.thread("control").period_s), autopilot, flight_options,
+                           &link_task.status());
   std::unique_ptr<WorldTask> world_task;
   if (sim) world_task = std::make_unique<WorldTask>(*hardware, clock, *channels, t0_ns);
 
@@ -300,9 +328,13 @@ int run_rt_process(const RtOptions& options) {
   HealthReporter health(tasks, *channels, link_task, t0_ns);
   const std::int64_t end_ns = options.duration_s > 0 ? t0_ns + period_ns(options.duration_s) : INT64_MAX;
   std::int64_t next_line_ns = t0_ns + 1'000'000'000;
-  while (!g_signalled.load() && clock.now_ns() < end_ns && !(world_task && world_task->flight_finished())) {
-    (void)clock.sleep_until_ns(std::min(end_ns, clock.now_ns() + 100'000'000));
+  std::optional<MissionFlight> flight;
+  if (mission) flight.emplace(*mission, *channels, clock, t0_ns);
+  while (!g_signalled.load() && clock.now_ns() < end_ns && !(world_task && world_task->flight_finished()) &&
+         !(flight && flight->done())) {
+    (void)clock.sleep_until_ns(std::min(end_ns, clock.now_ns() + (flight ? 20'000'000 : 100'000'000)));
     health.sample_error();
+    if (flight) flight->step();
     executive::WatchdogEvent event;
     while (channels->watchdog_events.try_pop(event)) {
       std::fprintf(stderr, "navbox-rt: watchdog: %s %s (%.0f ms)\n", channels->watchdog.name(event.source),
@@ -320,12 +352,13 @@ int run_rt_process(const RtOptions& options) {
   }
   threads.stop();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  char extra[1024];
+  if (flight) flight->print_summary(hardware->truth_source().max_touchdown_speed_mps());
+  char extra[4096];
   std::snprintf(extra, sizeof extra,
                 "  \"imu\": {\"samples_ok\": %llu, \"samples_rejected\": %llu, \"data_ready_timeouts\": %llu},\n"
                 "  \"trigger\": {\"exposures\": %llu},\n"
                 "  \"autopilot\": {\"link\": \"%s\", \"setpoints_sent\": %llu, \"heartbeats\": %llu, \"status\": %llu},\n"
-                "  \"best_effort\": %s,\n",
+                "  \"best_effort\": %s,\n%s",
                 static_cast<unsigned long long>(imu_task.counters().samples_ok.load()),
                 static_cast<unsigned long long>(imu_task.counters().samples_rejected.load()),
                 static_cast<unsigned long long>(imu_task.counters().data_ready_timeouts.load()),
@@ -334,7 +367,8 @@ int run_rt_process(const RtOptions& options) {
                 static_cast<unsigned long long>(control_task.autopilot_counters().setpoints_sent),
                 static_cast<unsigned long long>(control_task.autopilot_counters().heartbeats_accepted),
                 static_cast<unsigned long long>(control_task.autopilot_counters().status_accepted),
-                threads.downgraded() ? "true" : "false");
+                threads.downgraded() ? "true" : "false",
+                flight ? flight->json(hardware->truth_source().max_touchdown_speed_mps()).c_str() : "");
   return health.print_final(stdout, options.json_file, b.name, wall_s, extra) ? 0 : 1;
 }
 

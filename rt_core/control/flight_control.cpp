@@ -59,10 +59,12 @@ void FlightControl::supervise(const FusionHealthSample& sample) {
   }
   const std::optional<FusionFailure> f = monitor_.check(s);
   if (f) {
-    if (machine_.airborne() && !last_failure_) last_failure_ = f;
+    if (machine_.airborne()) last_failure_ = f;
     machine_.on_fusion_failure(*f, s.t_s);
   }
-  machine_.set_fusion_ready(!f && fusion_on);
+  // A lost autopilot link is no fault of the fusion: motors on / take off are
+  // then refused for the autopilot's reason (the machine's own readiness).
+  machine_.set_fusion_ready(fusion_on && (!f || *f == FusionFailure::kAutopilotLost));
 }
 
 void FlightControl::on_entry(FlightState from, const FlightControlInputs& in) {
@@ -70,6 +72,7 @@ void FlightControl::on_entry(FlightState from, const FlightControlInputs& in) {
   touchdown_dwell_s_ = 0.0;
   switch (machine_.state()) {
     case FlightState::kTakingOff:
+      last_failure_.reset();  // a new flight
       ground_nav_m_ = e.p_nav_m;
       controller_.reset();
       (void)generator_.reset_to(e.p_nav_m, yaw_of(e));
@@ -108,6 +111,8 @@ AttitudeThrustCommand FlightControl::step(const FlightControlInputs& in, double 
     const FlightState from = handled_state_;
     handled_state_ = state;
     on_entry(from, in);
+    // The descent's first command comes from start(), at this period's time.
+    if (state == FlightState::kEmergencyLanding) return descent_.last_command();
   }
   if (state == FlightState::kEmergencyLanding) return emergency(in, dt_s);
   if (!activation(state).control) return on_ground(in);
@@ -145,6 +150,7 @@ AttitudeThrustCommand FlightControl::closed_loop(const FlightControlInputs& in, 
 }
 
 void FlightControl::watch_touchdown(const EstimateSample& e, double t_s, double dt_s) {
+  if (!(std::isfinite(dt_s) && dt_s > 0.0)) return;  // a bad period neither counts nor spoils the dwell
   // On the ground the vehicle stops following the landing reference, which
   // goes on into the ground: touchdown is the reference pressing below a
   // vehicle that no longer descends, near the take-off height. (Height and

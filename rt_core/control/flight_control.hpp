@@ -42,8 +42,8 @@ struct FlightControlOptions {
 /// state machine) and the raw barometric altitude for the emergency descent.
 struct FlightControlInputs {
   FusionHealthSample fusion{};
-  bool altitude_fresh = false;  ///< a new raw altitude sample this period
-  double raw_altitude_m = 0.0;
+  bool altitude_fresh = false;  ///< raw_altitude_m is a new sample this period
+  double raw_altitude_m = 0.0;  ///< the last raw altitude sample (above the take-off datum)
 };
 
 /// The answer to a path: the state machine's (paths only while flying) and

@@ -88,6 +88,7 @@ class OutputPredictor {
   [[nodiscard]] const DirectState<double>& state() const { return x_; }
   [[nodiscard]] std::int64_t time_ns() const { return t_ns_; }
   [[nodiscard]] std::uint32_t frame_id() const { return frame_id_; }
+  [[nodiscard]] const math::Vec3<double>& gravity_nav() const { return g_nav_; }
   [[nodiscard]] const OutputPredictorCounters& counters() const { return counters_; }
 
  private:

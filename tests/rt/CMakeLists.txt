@@ -12,7 +12,7 @@ target_compile_definitions(navbox-test-rt PRIVATE
   NAVBOX_BOARDS="${PROJECT_SOURCE_DIR}/boards")
 add_dependencies(navbox-test-rt navbox-vo navbox-rt-alloc-probe)
 navbox_target_defaults(navbox-test-rt)
-gtest_discover_tests(navbox-test-rt DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+gtest_discover_tests(navbox-test-rt DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 90)
 
 add_executable(navbox-test-rt-hostile test_navbox_rt_hostile.cpp)
 target_link_libraries(navbox-test-rt-hostile PRIVATE navbox_link GTest::gtest_main)

@@ -8,7 +8,9 @@
 #include <signal.h>
 
 #include <cstdio>
+#include <chrono>
 #include <regex>
+#include <thread>
 #include <string>
 
 #include "tests/rt/process_helpers.hpp"
@@ -115,6 +117,56 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
   // drift reaches about 1 m in 10 s with this IMU).
   EXPECT_GT(number_after(report, "samples"), 50.0);
   EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+}
+
+TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
+  const std::string domain = std::to_string(100 + (getpid() + 7) % 100);
+  const std::string json = ::testing::TempDir() + "/navbox_rt_hop_" + domain + ".json";
+  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
+  ASSERT_GT(vo, 0);
+  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
+                          "--loopback", "--quiet", "--best-effort", "--json", json});
+  ASSERT_GT(rt, 0);
+  const int rt_exit = wait_exit(rt);
+  kill(vo, SIGTERM);
+  (void)wait_exit(vo);
+  ASSERT_EQ(rt_exit, 0);
+  const std::string report = read_file(json);
+  ASSERT_FALSE(report.empty());
+  EXPECT_NE(report.find("\"complete\": true"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"states\": [\"preparation\", \"powered_off\", \"landed\", \"taking_off\", \"flying\", "
+                        "\"landing\", \"landed\", \"powered_off\"]"),
+            std::string::npos)
+      << report;
+  EXPECT_LE(number_after(report, "tracking_rms_m"), 0.10);
+  EXPECT_LE(number_after(report, "touchdown_speed_mps"), 1.0);
+  // The control thread flies through the whole mission without a heap allocation.
+  const std::regex control_re("\"control\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(report, m, control_re));
+  EXPECT_GT(std::stoull(m[1]), 1000u);
+  EXPECT_EQ(std::stoull(m[2]), 0u);
+}
+
+TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
+  const std::string domain = std::to_string(100 + (getpid() + 13) % 100);
+  const std::string json = ::testing::TempDir() + "/navbox_rt_kill_" + domain + ".json";
+  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
+  ASSERT_GT(vo, 0);
+  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
+                          "--loopback", "--quiet", "--best-effort", "--json", json});
+  ASSERT_GT(rt, 0);
+  // The hop hovers from about 7 to 10 s of mission time: kill the VO in the hover.
+  std::this_thread::sleep_for(std::chrono::milliseconds(8500));
+  kill(vo, SIGKILL);
+  (void)wait_exit(vo);
+  const int rt_exit = wait_exit(rt);
+  ASSERT_EQ(rt_exit, 0);
+  const std::string report = read_file(json);
+  ASSERT_FALSE(report.empty());
+  EXPECT_NE(report.find("\"failure\": \"odometry_lost\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"emergency_landing\", \"powered_off\"]"), std::string::npos) << report;
+  EXPECT_LE(number_after(report, "touchdown_speed_mps"), 1.0);
 }
 
 }  // namespace

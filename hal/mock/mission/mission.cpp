@@ -54,6 +54,15 @@ Mission square() {
   return m;
 }
 
+Mission hop() {
+  Mission m{.name = "hop", .description = "take off to 1 m, hover 3 s, land (the shortest closed-loop flight)"};
+  take_off(m);
+  m.script.push_back(wait_s(3.0));
+  land(m);
+  m.timeout_s = 40.0;
+  return m;
+}
+
 Mission window() {
   Mission m{.name = "window",
             .description = "a 1.8 m corridor and a 1.25 m window (centre 1.2 m high) for a 0.77 m vehicle "
@@ -126,7 +135,7 @@ Mission reference_switch() {
 
 const std::vector<std::string>& mission_names() {
   static const std::vector<std::string> names = {"square", "window", "gusts", "failsafe", "failsafe-fusion",
-                                                 "disturbance", "switch"};
+                                                 "disturbance", "switch", "hop"};
   return names;
 }
 
@@ -145,6 +154,7 @@ Mission make_mission(const std::string& name, double vehicle_mass_kg) {
   }
   if (name == "disturbance") return disturbance(vehicle_mass_kg);
   if (name == "switch") return reference_switch();
+  if (name == "hop") return hop();
   std::string known;
   for (const auto& n : mission_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown mission '" + name + "' (known: " + known + ")");
