@@ -7,6 +7,7 @@ add_library(navbox_sim_vehicle STATIC
   autopilot_imu.cpp
   complementary_attitude_filter.cpp
   ground_contact.cpp
+  landing_gear.cpp
   motor_mixer.cpp
   simulated_quadrotor.cpp
   wind_model.cpp)

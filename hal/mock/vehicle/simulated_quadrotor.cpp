@@ -34,8 +34,11 @@ SimulatedQuadrotorOptions checked(const SimulatedQuadrotorOptions& o) {
     c.initial_p_nav_m = d.initial_p_nav_m;
     c.initial_yaw_rad = d.initial_yaw_rad;
     c.initial_rotor_hover_fraction = d.initial_rotor_hover_fraction;
-    c.ground = d.ground;
+    c.ground.height_m = d.ground.height_m;
   }
+  if (!c.ground.gear.valid()) c.ground.gear = LandingGearOptions{};
+  // A gear too stiff for the tick is softened until it fits (rates ∝ s).
+  c.ground.gear = GroundContact::fitted_gear(c.ground.gear, c.vehicle, c.dt_ns);
   return c;
 }
 
@@ -58,7 +61,8 @@ TruthState SimulatedQuadrotor::initial_state(const SimulatedQuadrotorOptions& c)
 }
 
 SimulatedQuadrotor::SimulatedQuadrotor(const SimulatedQuadrotorOptions& options, std::uint64_t seed)
-    : options_valid_(options.vehicle.valid() && dt_valid(options.dt_ns) && start_valid(options)),
+    : options_valid_(options.vehicle.valid() && dt_valid(options.dt_ns) && start_valid(options) &&
+                     GroundContact::valid_for(options.ground, options.vehicle, options.dt_ns)),
       vehicle_(checked(options).vehicle),
       dt_ns_(checked(options).dt_ns),
       dt_s_(static_cast<double>(dt_ns_) * 1e-9),
@@ -71,7 +75,7 @@ SimulatedQuadrotor::SimulatedQuadrotor(const SimulatedQuadrotorOptions& options,
       airframe_(vehicle_.arm_length_m, vehicle_.yaw_moment_per_thrust_m,
                 vehicle_.motor_max_thrust_n()),
       wind_(options.wind, dt_ns_, derive_seed(seed, kWindStream)),
-      ground_(checked(options).ground, dt_ns_, starts_on_ground(checked(options))) {
+      ground_(checked(options).ground, vehicle_, dt_ns_, state_) {
   options_valid_ = options_valid_ && autopilot_.options_valid() && wind_.options_valid();
 }
 
@@ -103,21 +107,17 @@ const TruthState& SimulatedQuadrotor::step(const control::AttitudeThrustCommand&
   force_body += body_drag_body_n(p, v_air_body);
   force_body += c_nav_body.transpose() * external_force_nav_n_;
 
-  // 4. Rotation: J ω̇ = τ − ω × Jω over the tick.
+  // 4. Rotation: J ω̇ = τ − ω × Jω of the rotors (the ground adds its own).
   const Eigen::Vector3d& j = p.inertia_kgm2;
   const Eigen::Vector3d omega0 = omega_body_radps_;
   const Eigen::Vector3d torque = wrench.tail<3>();
-  const Eigen::Vector3d omega1 =
-      omega0 + dt_s_ * (torque - omega0.cross(j.cwiseProduct(omega0))).cwiseQuotient(j);
+  const Eigen::Vector3d omega_dot =
+      (torque - omega0.cross(j.cwiseProduct(omega0))).cwiseQuotient(j);
 
-  HeldImuSignals held;
-  held.omega_body_radps = 0.5 * (omega0 + omega1);
-  held.f_body_mps2 = force_body / p.mass_kg;
-
-  // 5. The ground decides; propagate_zoh inside.
+  // 5. The ground adds its wrench; propagate_zoh inside.
   previous_ = state_;
-  state_ = ground_.advance(previous_, held);
-  omega_body_radps_ = ground_.on_ground() ? Eigen::Vector3d::Zero() : omega1;
+  state_ =
+      ground_.advance(previous_, omega0, force_body / p.mass_kg, omega_dot, &omega_body_radps_);
   wind_.advance();
   return state_;
 }

@@ -12,20 +12,24 @@
 //   3. forces at t0 in B: thrust (0, 0, ΣT̄_i), rotor drag, body drag (both on
 //      the air-relative velocity v − w of the wind at t0), external force
 //      C_nav_bodyᵀ f_ext → held specific force f_B = ΣF/m;
-//   4. rigid-body rotation J ω̇ = τ − ω × Jω (τ from T̄_i, explicit Euler) →
-//      ω1; held body rate ω_B = (ω0 + ω1)/2;
-//   5. ground contact decides the tick (free flight, touchdown or rest) and
+//   4. rigid-body rotation J ω̇ = τ − ω × Jω (τ from T̄_i and the ground,
+//      explicit Euler) → ω1; held body rate ω_B = (ω0 + ω1)/2;
+//   5. the landing gear adds the ground's force and torque (compliant feet,
+//      friction; a trapezoidal mean over the tick, ground_contact.hpp) and
 //      advances p, v, q with propagate_zoh: the truth is exactly the integral
 //      of the held signals it carries (hal/mock/world/README.md).
-// The instantaneous ω and the rotor thrusts are kept as extra state.
+// The instantaneous ω, the rotor thrusts and the gear's friction anchors are
+// kept as extra state.
 //
 // Start: at rest at options.initial_p_nav_m with yaw initial_yaw_rad, t = 0:
 // on the ground when that z is at or below the ground height (z is raised to
-// it), else released at rest in the air. Bad input: a command with a
-// non-finite field is replaced by the previous one, out-of-range fields are
-// clamped (both counted by the autopilot); a non-finite external force is
-// refused (counted); invalid options fall back to their defaults
-// (options_valid() false). No allocation and no exception in step().
+// it: standing on the gear, compressed by the weight), else released at rest
+// in the air. Bad input: a command with a non-finite field is replaced by the
+// previous one, out-of-range fields are clamped (both counted by the
+// autopilot); a non-finite external force is refused (counted); invalid
+// options fall back to their defaults, a landing gear too stiff for the tick
+// is softened to fit it (GroundContact::fitted_gear; both options_valid()
+// false). No allocation and no exception in step().
 #pragma once
 
 #include <Eigen/Core>
@@ -47,7 +51,9 @@ struct SimulatedQuadrotorOptions {
   AttitudeAutopilotOptions autopilot;
   WindOptions wind;  ///< calm by default
   GroundContactOptions ground;
-  std::int64_t dt_ns = 1'000'000;  ///< tick = autopilot cycle (1 kHz); valid 0.1–10 ms
+  /// Tick = autopilot cycle (1 kHz); valid 0.1–10 ms (the default gear fits
+  /// ticks up to 2.5 ms; longer ones soften it, GroundContact::fitted_gear).
+  std::int64_t dt_ns = 1'000'000;
   Eigen::Vector3d initial_p_nav_m = Eigen::Vector3d::Zero();
   double initial_yaw_rad = 0.0;
   /// Rotor thrust at t = 0 as a fraction of the hover thrust per rotor
@@ -72,10 +78,12 @@ class SimulatedQuadrotor {
   [[nodiscard]] const TruthState& previous() const { return previous_; }
   [[nodiscard]] std::int64_t dt_ns() const { return dt_ns_; }
   [[nodiscard]] double time_s() const { return static_cast<double>(state_.t_ns) * 1e-9; }
+  /// Some foot of the gear on the ground (GroundContact::on_ground()).
   [[nodiscard]] bool on_ground() const { return ground_.on_ground(); }
   /// Vertical speed at the last touchdown [m/s, positive down]; 0 before any.
   [[nodiscard]] double touchdown_speed_mps() const { return ground_.touchdown_speed_mps(); }
   [[nodiscard]] std::uint32_t touchdowns() const { return ground_.touchdowns(); }
+  [[nodiscard]] std::uint32_t lift_offs() const { return ground_.lift_offs(); }
 
   /// Disturbance force in N [N], held until changed (e.g. a 2 m/s² · m step).
   void set_external_force_nav(const Eigen::Vector3d& f_nav_n);

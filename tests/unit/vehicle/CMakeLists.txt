@@ -8,8 +8,10 @@ add_executable(navbox-test-vehicle
   test_estimate_error.cpp
   test_hover_ground.cpp
   test_invariant_determinism.cpp
+  test_landing_gear.cpp
   test_motor_mixer.cpp
   test_no_allocation.cpp
+  test_touchdown.cpp
   test_wind.cpp)
 target_link_libraries(navbox-test-vehicle PRIVATE navbox_sim_vehicle navbox_alloc_counter
                                                   GTest::gtest GTest::gtest_main)

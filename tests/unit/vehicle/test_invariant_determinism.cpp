@@ -64,8 +64,12 @@ TEST(Invariant, TruthIsTheIntegralOfItsHeldImuSignals) {
   EXPECT_LT(worst_q, 1e-9);
   // The scenario went through every phase.
   EXPECT_TRUE(was_on_ground_after_flight);
-  EXPECT_EQ(q.touchdowns(), 1u);
-  EXPECT_EQ(q.ground().lift_offs(), 2u);
+  // ~3 m/s onto the gear: a touchdown (and a bounce or two that leave the
+  // ground); every touchdown was followed by a lift-off, the first take-off
+  // came before them.
+  EXPECT_GE(q.touchdowns(), 1u);
+  EXPECT_LE(q.touchdowns(), 3u);
+  EXPECT_EQ(q.ground().lift_offs(), q.touchdowns() + 1u);
   EXPECT_GT(q.wind().gusts_started(), 2u);
   EXPECT_FALSE(q.on_ground());
 }
@@ -144,6 +148,17 @@ TEST(BadInput, InvalidOptionsFallBackToDefaults) {
   EXPECT_FALSE(r.options_valid());
   EXPECT_EQ(r.autopilot().gains().roll_pitch_kp_per_s2,
             AttitudeAutopilotGains{}.roll_pitch_kp_per_s2);
+
+  SimulatedQuadrotorOptions gear;  // an impossible gear: the default gear
+  gear.ground.gear.stiffness_npm = -700.0;
+  gear.ground.gear.friction_coefficient = std::nan("");
+  SimulatedQuadrotor t(gear, 1);
+  EXPECT_FALSE(t.options_valid());
+  EXPECT_EQ(t.ground().gear().options().stiffness_npm, LandingGearOptions{}.stiffness_npm);
+  EXPECT_EQ(t.ground().gear().options().friction_coefficient,
+            LandingGearOptions{}.friction_coefficient);
+  for (int k = 0; k < 100; ++k) t.step(command(0.0, 0.0, 0.0, 0.0));
+  EXPECT_LT(t.state().p_nav_body_m.norm(), 1e-12);  // stands on it
 
   SimulatedQuadrotorOptions below;  // below the ground: raised onto it
   below.initial_p_nav_m.z() = -3.0;

@@ -89,7 +89,8 @@ TEST(NoAllocation, StepThroughEveryPhase) {
   }
   EXPECT_EQ(operator_news, 0u);
   EXPECT_EQ(mallocs, 0u);
-  EXPECT_EQ(q.touchdowns(), 1u);
+  EXPECT_GE(q.touchdowns(), 1u);
+  EXPECT_GE(q.lift_offs(), 2u);  // the take-off and the one after the rest
   EXPECT_TRUE(std::isfinite(sink));
 }
 

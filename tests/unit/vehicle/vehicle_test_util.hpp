@@ -40,6 +40,12 @@ inline control::EulerZyx euler_of(const Eigen::Quaterniond& q) {
   return control::euler_zyx(q.toRotationMatrix());
 }
 
+/// Angle between the body z axis and N's z axis [rad].
+inline double tilt_rad(const Eigen::Quaterniond& q_nav_body) {
+  const Eigen::Vector3d z = q_nav_body * Eigen::Vector3d::UnitZ();
+  return std::atan2(z.head<2>().norm(), z.z());
+}
+
 /// PD position hold on the true state: a_d = Kp (p_ref − p) − Kd v, thrust
 /// vector m (a_d − g) → roll, pitch (yaw frame), collective fraction, P on yaw.
 class TruthHoverHold {
