@@ -135,8 +135,7 @@ FlyResult run_fly(const FlyConfig& config) {
   sigma.gyro_bias_radps = rig.imu.noise().gyro_bias_init_sigma_radps;
 
   bool fusion_running = false, fusion_dead = false, odometry_dead = false;
-  double last_cycle_t_s = 0.0, last_odometry_t_s = 0.0;
-  std::uint64_t odometry_accepted = 0, odometry_rejected = 0;
+  double last_cycle_t_s = 0.0;
   std::size_t next_event = 0;
   double failure_t_s = -1.0, disturbance_t_s = -1.0;
   Eigen::Vector3d hover_point = Eigen::Vector3d::Zero();
@@ -151,7 +150,7 @@ FlyResult run_fly(const FlyConfig& config) {
   std::size_t n_track = 0, n_est = 0;
   double min_clearance = std::numeric_limits<double>::infinity();
   double emergency_done_t_s = -1.0;
-  std::vector<std::pair<double, double>> disturbance_tail;  // (t, |truth - hover|)
+  std::vector<std::pair<double, double>> disturbance_tail;  // (t, |reference - estimate|) after the step
   const VehicleEnvelope envelope;
 
   std::uint32_t touchdowns = 0;
@@ -211,14 +210,8 @@ FlyResult run_fly(const FlyConfig& config) {
 
     // The filter cycle (100 Hz), then the control period.
     if (feed) {
-      const auto accepted_before = rig.filter->counters().delta_pose_updates;
-      const auto gated_before = rig.filter->rejections()[estimation::Rejection::kGateOutlier];
       rig.filter->cycle();
       last_cycle_t_s = t_s;
-      const auto accepted = rig.filter->counters().delta_pose_updates - accepted_before;
-      odometry_accepted += accepted;
-      odometry_rejected += rig.filter->rejections()[estimation::Rejection::kGateOutlier] - gated_before;
-      if (accepted > 0) last_odometry_t_s = t_s;
       if (auto sw = rig.filter->take_switch_event()) {
         fc.on_reference_switch(sw->r_apply, sw->p_ref_nav_m);
         frame.compose(sw->r_apply, sw->p_ref_nav_m);
@@ -242,8 +235,8 @@ FlyResult run_fly(const FlyConfig& config) {
     health.last_imu_t_s = t_s;  // the IMU itself keeps sampling (navbox-rt: the imu thread)
     // A dead VO process is seen when its DDS liveliness lease lapses (QOS.md).
     health.odometry_alive = !(odometry_dead && t_s - failure_t_s >= kVoLivelinessLease_s);
-    health.odometry_accepted = odometry_accepted;
-    health.odometry_rejected = odometry_rejected;
+    health.odometry_accepted = rig.filter->counters().delta_pose_updates;
+    health.odometry_rejected = rig.filter->rejections()[estimation::Rejection::kGateOutlier];
     rig.link.poll(now_ns);
     health.autopilot_link_lost = rig.link.link_state().state == drivers::LinkState::kLost;
     in.altitude_fresh = have_altitude;
@@ -264,7 +257,7 @@ FlyResult run_fly(const FlyConfig& config) {
     if (!fusion_running && state != FlightState::kPreparation) {
       rig.filter->initialize(initial_estimate(truth, sigma, derive_seed(config.seed, 104)), truth.t_ns, sigma);
       fusion_running = true;
-      last_cycle_t_s = last_odometry_t_s = t_s;
+      last_cycle_t_s = t_s;
     }
     if (state != last_state) {
       result.states.emplace_back(control::flight_state_name(state));
