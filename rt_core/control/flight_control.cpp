@@ -42,10 +42,6 @@ void FlightControl::on_reference_switch(const Eigen::Matrix3d& r_apply,
   (void)controller_.change_frame(r_apply);
   ground_nav_m_ = r_apply.transpose() * (ground_nav_m_ - p_ref_nav_m);
   reference_ = generator_.last_output();
-  last_estimate_.p_nav_m = r_apply.transpose() * (last_estimate_.p_nav_m - p_ref_nav_m);
-  last_estimate_.v_nav_mps = r_apply.transpose() * last_estimate_.v_nav_mps;
-  last_estimate_.a_nav_mps2 = r_apply.transpose() * last_estimate_.a_nav_mps2;
-  last_estimate_.q_nav_body = Eigen::Quaterniond(r_apply.transpose()) * last_estimate_.q_nav_body;
 }
 
 void FlightControl::supervise(const FusionHealthSample& sample) {
@@ -129,13 +125,11 @@ AttitudeThrustCommand FlightControl::on_ground(const FlightControlInputs& in) {
       reference_ = generator_.last_output();
     }
   }
-  last_estimate_ = e;
   return kMotorsIdle;
 }
 
 AttitudeThrustCommand FlightControl::closed_loop(const FlightControlInputs& in, double dt_s) {
   const EstimateSample& e = in.fusion.estimate;
-  last_estimate_ = e;
   reference_ = generator_.update(e, dt_s);
   const AttitudeThrustCommand cmd =
       controller_.update(e, reference_, dt_s, machine_.integrators_enabled());

@@ -118,7 +118,6 @@ class FlightControl {
   EmergencyDescent descent_;
   FlightState handled_state_ = FlightState::kPreparation;  ///< the state step() last acted in
   ReferenceSample reference_{};
-  EstimateSample last_estimate_{};
   Eigen::Vector3d ground_nav_m_ = Eigen::Vector3d::Zero();  ///< where the vehicle took off
   double touchdown_dwell_s_ = 0.0;
   std::optional<FusionFailure> last_failure_;
