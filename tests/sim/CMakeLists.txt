@@ -14,7 +14,7 @@ target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_worl
 navbox_target_defaults(navbox_sim_scenarios)
 
 # The flight-control issue's missions, flown closed loop (navbox-sim fly).
-add_library(navbox_sim_flight STATIC closed_loop_flight.cpp fly_report.cpp)
+add_library(navbox_sim_flight STATIC closed_loop_flight.cpp fly_metrics.cpp fly_report.cpp)
 target_include_directories(navbox_sim_flight PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbox_sim_flight PUBLIC navbox_sim_scenarios navbox_sim_missions
                                                navbox_mock_can navbox_driver_autopilot_can)

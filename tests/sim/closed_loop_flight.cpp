@@ -19,6 +19,7 @@
 #include "hal/mock/world/seed_streams.hpp"
 #include "rt_core/control/flight_control.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
+#include "tests/sim/fly_metrics.hpp"
 #include "tests/unit/alloc_counter.hpp"
 
 namespace navbox::sim {
@@ -137,20 +138,12 @@ FlyResult run_fly(const FlyConfig& config) {
   bool fusion_running = false, fusion_dead = false, odometry_dead = false;
   double last_cycle_t_s = 0.0;
   std::size_t next_event = 0;
-  double failure_t_s = -1.0, disturbance_t_s = -1.0;
-  Eigen::Vector3d hover_point = Eigen::Vector3d::Zero();
+  double failure_t_s = -1.0;
   FrameInWorld frame;
   estimation::ImuSample last_imu{};
   bool have_altitude = false;
   double raw_altitude_m = 0.0;
-  FlightState last_state = FlightState::kPreparation;
-  result.states.emplace_back(control::flight_state_name(last_state));
-  result.timeline.emplace_back(0.0, control::flight_state_name(last_state));
-  double sum_track2 = 0.0, sum_est2 = 0.0;
-  std::size_t n_track = 0, n_est = 0;
-  double min_clearance = std::numeric_limits<double>::infinity();
-  double emergency_done_t_s = -1.0;
-  std::vector<std::pair<double, double>> disturbance_tail;  // (t, |reference - estimate|) after the step
+  FlyMetrics metrics(result, config.record);
   const VehicleEnvelope envelope;
 
   std::uint32_t touchdowns = 0;
@@ -163,8 +156,7 @@ FlyResult run_fly(const FlyConfig& config) {
       switch (ev.kind) {
         case MissionEvent::Kind::kDisturbanceStep:
           rig.vehicle.set_external_force_nav(ev.force_nav_n);
-          disturbance_t_s = t_s;
-          hover_point = frame.position(fc.reference().p_nav_m);
+          metrics.on_disturbance(frame.position(fc.reference().p_nav_m));
           break;
         case MissionEvent::Kind::kOdometryFailure:
           odometry_dead = true;
@@ -185,7 +177,8 @@ FlyResult run_fly(const FlyConfig& config) {
       touchdowns = rig.vehicle.touchdowns();
       result.touchdown_speed_mps = std::max(result.touchdown_speed_mps, rig.vehicle.touchdown_speed_mps());
     }
-    min_clearance = std::min(min_clearance, mission.obstacles.clearance_m(truth.p_nav_body_m, envelope));
+    const double clearance_m = mission.obstacles.clearance_m(truth.p_nav_body_m, envelope);
+    result.min_clearance_m = std::min(result.min_clearance_m, clearance_m);
 
     // Sensors into the fusion (Table 1: the fusion runs from powered off on).
     last_imu = rig.imu.measure(truth);
@@ -259,57 +252,21 @@ FlyResult run_fly(const FlyConfig& config) {
       fusion_running = true;
       last_cycle_t_s = t_s;
     }
-    if (state != last_state) {
-      result.states.emplace_back(control::flight_state_name(state));
-      result.timeline.emplace_back(t_s, control::flight_state_name(state));
-      if (state == FlightState::kEmergencyLanding && failure_t_s >= 0.0 && result.emergency_latency_s < 0.0) {
-        result.emergency_latency_s = t_s - failure_t_s;
-      }
-      if (last_state == FlightState::kEmergencyLanding) emergency_done_t_s = t_s;
-      last_state = state;
+    metrics.on_state(t_s, state, failure_t_s);
+    if (const auto f = fc.last_failure(); f && result.failures.empty()) {
+      result.failures.emplace_back(control::fusion_failure_name(*f));
     }
-    if (const auto f = fc.last_failure(); f && result.failures.empty()) result.failures.emplace_back(control::fusion_failure_name(*f));
+    metrics.add({.t_s = t_s,
+                 .state = state,
+                 .fusion_running = fusion_running,
+                 .fusion_valid = fusion_running && failure_t_s < 0.0 && control::activation(state).fusion,
+                 .p_true_m = truth.p_nav_body_m,
+                 .p_est_m = frame.position(in.fusion.estimate.p_nav_m),
+                 .p_ref_m = frame.position(fc.reference().p_nav_m),
+                 .thrust_fraction = cmd.thrust_fraction,
+                 .clearance_m = clearance_m});
 
-    // Metrics, in the world frame of the truth.
-    const Eigen::Vector3d p_est_w = frame.position(in.fusion.estimate.p_nav_m);
-    const Eigen::Vector3d p_ref_w = frame.position(fc.reference().p_nav_m);
-    const bool flying = state == FlightState::kFlying;
-    if (flying) {
-      const double e = (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm();
-      sum_track2 += e * e;
-      ++n_track;
-      result.tracking_max_m = std::max(result.tracking_max_m, e);
-      result.max_truth_deviation_m = std::max(result.max_truth_deviation_m, (p_ref_w - truth.p_nav_body_m).norm());
-    }
-    if (fusion_running && failure_t_s < 0.0 && control::activation(state).fusion) {
-      sum_est2 += (p_est_w - truth.p_nav_body_m).squaredNorm();
-      ++n_est;
-    }
-    if (disturbance_t_s >= 0.0 && flying) {
-      const double d = (truth.p_nav_body_m - hover_point).norm();
-      result.disturbance_max_deviation_m = std::max(result.disturbance_max_deviation_m, d);
-      // The steady state is the controller's: reference against estimate.
-      disturbance_tail.emplace_back(t_s, (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm());
-    }
-    result.truth_track.push_back({truth.p_nav_body_m.x(), truth.p_nav_body_m.y(), truth.p_nav_body_m.z()});
-    if (config.record) {
-      FlySeries& s = result.series;
-      s.t_s.push_back(t_s);
-      s.state.push_back(double(int(state)));
-      s.tracking_error_m.push_back(flying ? (fc.reference().p_nav_m - in.fusion.estimate.p_nav_m).norm()
-                                          : std::numeric_limits<double>::quiet_NaN());
-      s.estimate_error_m.push_back(fusion_running ? (p_est_w - truth.p_nav_body_m).norm()
-                                                  : std::numeric_limits<double>::quiet_NaN());
-      s.thrust.push_back(cmd.thrust_fraction);
-      s.clearance_m.push_back(mission.obstacles.clearance_m(truth.p_nav_body_m, envelope));
-      for (int i = 0; i < 3; ++i) {
-        s.p_true[std::size_t(i)].push_back(truth.p_nav_body_m(i));
-        s.p_est[std::size_t(i)].push_back(p_est_w(i));
-        s.p_ref[std::size_t(i)].push_back(p_ref_w(i));
-      }
-    }
-
-    const bool after_emergency = emergency_done_t_s >= 0.0 && t_s > emergency_done_t_s + 1.0;
+    const bool after_emergency = metrics.emergency_end_s() >= 0.0 && t_s > metrics.emergency_end_s() + 1.0;
     if ((script.finished() && state == FlightState::kPoweredOff) || after_emergency || t_s >= mission.timeout_s) {
       result.mission_complete = script.finished();
       result.refusals = script.refusals();
@@ -317,22 +274,8 @@ FlyResult run_fly(const FlyConfig& config) {
       break;
     }
   }
-  if (!disturbance_tail.empty()) {
-    const double t_end = disturbance_tail.back().first;
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const auto& [t, d] : disturbance_tail) {
-      if (t >= t_end - 2.0) {
-        sum += d;
-        ++n;
-      }
-    }
-    result.disturbance_final_error_m = sum / double(n);
-  }
-  result.tracking_rms_m = n_track ? std::sqrt(sum_track2 / double(n_track)) : 0.0;
-  result.estimate_rms_m = n_est ? std::sqrt(sum_est2 / double(n_est)) : 0.0;
-  result.min_clearance_m = min_clearance;
-  result.crashed = min_clearance < 0.0 || result.touchdown_speed_mps > 2.0;
+  metrics.finish();
+  result.crashed = result.min_clearance_m < 0.0 || result.touchdown_speed_mps > 2.0;
   for (int i = 0; i < 3; ++i) result.final_truth_p_m[i] = rig.vehicle.state().p_nav_body_m(i);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -1,6 +1,9 @@
 #include "tests/sim/fly_report.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 #include "rt_core/control/flight_state.hpp"
 #include "tests/plot/plot.hpp"
@@ -90,6 +93,12 @@ void save_fly_plot(const std::string& path, const FlyConfig& config, const FlyRe
   err.title("tracking error |reference - estimate| (flying) and estimate error |estimate - truth|").y_label("m");
   err.line(s.t_s, s.tracking_error_m, {.label = "tracking", .color = colors::kBlue});
   err.line(s.t_s, s.estimate_error_m, {.label = "estimate", .color = colors::kOrange});
+  if (std::isfinite(r.min_clearance_m)) {
+    err.title("tracking error (flying), estimate error and the true clearance to the obstacles");
+    std::vector<double> clearance(s.clearance_m);  // only near the obstacles: the rest is off scale
+    for (double& c : clearance) c = c < 0.5 ? c : std::numeric_limits<double>::quiet_NaN();
+    err.line(s.t_s, clearance, {.label = "clearance < 0.5 m", .color = colors::kRed});
+  }
   Panel& st = fig.panel(5);
   std::string states_title = "state machine: ";
   for (int k = 0; k < int(control::kFlightStateCount); ++k) {
