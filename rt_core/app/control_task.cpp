@@ -1,5 +1,6 @@
 #include "rt_core/app/control_task.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "rt_core/app/periodic_loop.hpp"
@@ -40,7 +41,8 @@ void ControlTask::serve_requests(double t_s) {
     FlightReply reply;
     reply.id = request_.id;
     if (request_.is_path) {
-      reply.result = flight_.fly_path(std::span(request_.waypoints.data(), request_.waypoint_count), t_s);
+      const std::size_t n = std::min<std::size_t>(request_.waypoint_count, request_.waypoints.size());
+      reply.result = flight_.fly_path(std::span(request_.waypoints.data(), n), t_s);
     } else {
       reply.result.refusal = flight_.command(request_.command, t_s);
     }

@@ -35,10 +35,12 @@ class MissionPilot {
 
   [[nodiscard]] control::FlightState state() const { return status().state; }
   [[nodiscard]] bool path_complete() const { return status().path_complete; }
+  /// The control thread's last published status (the last one read, when
+  /// the thread was writing right now).
   [[nodiscard]] ControlStatus status() const {
     ControlStatus s;
-    (void)channels_.control_status.try_read(s);
-    return s;
+    if (channels_.control_status.try_read(s)) last_status_ = s;
+    return last_status_;
   }
   /// Requests the control thread did not answer within a second.
   [[nodiscard]] unsigned unanswered() const { return unanswered_; }
@@ -72,6 +74,7 @@ class MissionPilot {
   RtChannels& channels_;
   hal::Clock& clock_;
   FlightRequest request_{};
+  mutable ControlStatus last_status_{};
   std::uint64_t last_id_ = 0;
   unsigned unanswered_ = 0;
 };

@@ -153,11 +153,18 @@ TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
   const std::string json = ::testing::TempDir() + "/navbox_rt_kill_" + domain + ".json";
   const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
   ASSERT_GT(vo, 0);
+  const std::string log = ::testing::TempDir() + "/navbox_rt_kill_" + domain + ".log";
   const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
-                          "--loopback", "--quiet", "--best-effort", "--json", json});
+                          "--loopback", "--quiet", "--best-effort", "--json", json},
+                         log);
   ASSERT_GT(rt, 0);
-  // The hop hovers from about 7 to 10 s of mission time: kill the VO in the hover.
-  std::this_thread::sleep_for(std::chrono::milliseconds(8500));
+  // Kill the VO once the vehicle hovers (the hop hovers 3 s after its take-off).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  while (read_file(log).find("taking_off -> flying") == std::string::npos &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   kill(vo, SIGKILL);
   (void)wait_exit(vo);
   const int rt_exit = wait_exit(rt);

@@ -100,6 +100,28 @@ drivers::autopilot_can::AttitudeThrustSetpoint to_setpoint(const control::Attitu
           .thrust_fraction = c.thrust_fraction};
 }
 
+/// FlightControl as the mission script's pilot, counting the heap
+/// allocations of its command calls (in navbox-rt the control thread runs them).
+struct CountingPilot {
+  control::FlightControl& fc;
+  std::uint64_t& allocations;
+
+  control::Refusal command(control::FlightCommand c, double t_s) {
+    const test::AllocationScope scope;
+    const control::Refusal r = fc.command(c, t_s);
+    allocations += scope.allocations();
+    return r;
+  }
+  control::PathCommandResult fly_path(std::span<const control::Waypoint> path, double t_s) {
+    const test::AllocationScope scope;
+    const control::PathCommandResult r = fc.fly_path(path, t_s);
+    allocations += scope.allocations();
+    return r;
+  }
+  [[nodiscard]] control::FlightState state() const { return fc.state(); }
+  [[nodiscard]] bool path_complete() const { return fc.path_complete(); }
+};
+
 control::EstimateSample estimate_of(const estimation::LrIns<double>& f, const estimation::ImuSample& imu) {
   const auto& x = f.state();
   control::EstimateSample e;
@@ -236,13 +258,14 @@ FlyResult run_fly(const FlyConfig& config) {
     in.raw_altitude_m = raw_altitude_m;
     have_altitude = false;
 
-    script.step(fc, t_s);
+    CountingPilot pilot{fc, result.control_allocations};
+    script.step(pilot, t_s);
     control::AttitudeThrustCommand cmd;
     {
       const test::AllocationScope scope;
       cmd = fc.step(in, 1.0 / 100.0);
       (void)rig.link.send_setpoint(to_setpoint(cmd));
-      if (t_s > 3.0) result.control_allocations += scope.allocations();
+      result.control_allocations += scope.allocations();
     }
 
     // Table 1: powered off starts the fusion (the vehicle is at rest).

@@ -52,7 +52,7 @@ struct FlyResult {
   std::vector<std::string> failures;    ///< fusion failures the monitor reported
   std::vector<std::pair<double, std::string>> timeline;  ///< (t_s, state) at each transition
   double final_truth_p_m[3] = {0.0, 0.0, 0.0};
-  std::uint64_t control_allocations = 0;  ///< heap allocations in the control step after start-up
+  std::uint64_t control_allocations = 0;  ///< heap allocations in FlightControl's step and command calls
   double flight_s = 0.0, wall_s = 0.0;
   FlySeries series;
   std::vector<std::array<double, 3>> truth_track;  ///< truth at the control rate (for switch comparisons)
