@@ -4,15 +4,11 @@
 #include <array>
 
 #include "rt_core/app/periodic_loop.hpp"
+#include "rt_core/control/autopilot_setpoint.hpp"
 
 namespace navbox::app {
 
 namespace {
-
-drivers::autopilot_can::AttitudeThrustSetpoint to_setpoint(const control::AttitudeThrustCommand& c) {
-  return {.roll_rad = c.roll_rad, .pitch_rad = c.pitch_rad, .yaw_rate_radps = c.yaw_rate_radps,
-          .thrust_fraction = c.thrust_fraction};
-}
 
 double seconds(std::int64_t t_ns) { return double(t_ns) * 1e-9; }
 
@@ -90,7 +86,7 @@ void ControlTask::step(std::int64_t now_ns) {
   }
   in.raw_altitude_m = altitude_.height_m;
   const control::AttitudeThrustCommand cmd = flight_.step(in, double(period_ns_) * 1e-9);
-  (void)autopilot_.send_setpoint(to_setpoint(cmd));
+  (void)autopilot_.send_setpoint(control::to_setpoint(cmd));
 
   ControlStatus status;
   status.t_ns = now_ns;

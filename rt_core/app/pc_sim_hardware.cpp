@@ -4,6 +4,7 @@
 
 #include "hal/mock/world/camera_geometry.hpp"
 #include "hal/mock/world/seed_streams.hpp"
+#include "rt_core/control/autopilot_setpoint.hpp"
 #include "rt_core/estimation/barometric_height.hpp"
 
 namespace navbox::app {
@@ -62,10 +63,7 @@ void PcSimHardware::sample_pressure(const sim::TruthState& truth) {
 }
 
 void PcSimHardware::tick(RtChannels& channels) {
-  const drivers::autopilot_can::AttitudeThrustSetpoint a = autopilot_.applied_command();
-  const sim::TruthState& truth = truth_.step(
-      {.roll_rad = a.roll_rad, .pitch_rad = a.pitch_rad, .yaw_rate_radps = a.yaw_rate_radps,
-       .thrust_fraction = a.thrust_fraction});
+  const sim::TruthState& truth = truth_.step(control::to_command(autopilot_.applied_command()));
   const std::int64_t t_ns = to_monotonic_ns(truth.t_ns);
   const estimation::ImuSample m = imu_model_.measure(truth);
   sample_pressure(truth);

@@ -17,6 +17,7 @@
 #include "hal/mock/world/initial_estimate.hpp"
 #include "hal/mock/world/keyframe_vo_sensor.hpp"
 #include "hal/mock/world/seed_streams.hpp"
+#include "rt_core/control/autopilot_setpoint.hpp"
 #include "rt_core/control/flight_control.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 #include "tests/sim/fly_metrics.hpp"
@@ -90,15 +91,6 @@ struct Rig {
   mock::SimulatedAutopilot autopilot;
   std::unique_ptr<estimation::LrIns<double>> filter;
 };
-
-control::AttitudeThrustCommand to_control(const drivers::autopilot_can::AttitudeThrustSetpoint& s) {
-  return {.roll_rad = s.roll_rad, .pitch_rad = s.pitch_rad, .yaw_rate_radps = s.yaw_rate_radps,
-          .thrust_fraction = s.thrust_fraction};
-}
-drivers::autopilot_can::AttitudeThrustSetpoint to_setpoint(const control::AttitudeThrustCommand& c) {
-  return {.roll_rad = c.roll_rad, .pitch_rad = c.pitch_rad, .yaw_rate_radps = c.yaw_rate_radps,
-          .thrust_fraction = c.thrust_fraction};
-}
 
 /// FlightControl as the mission script's pilot, counting the heap
 /// allocations of its command calls (in navbox-rt the control thread runs them).
@@ -194,7 +186,7 @@ FlyResult run_fly(const FlyConfig& config) {
       }
     }
     rig.autopilot.step(now_ns);
-    const TruthState& truth = rig.vehicle.step(to_control(rig.autopilot.applied_command()));
+    const TruthState& truth = rig.vehicle.step(control::to_command(rig.autopilot.applied_command()));
     if (rig.vehicle.touchdowns() != touchdowns) {  // the hardest contact of the flight counts
       touchdowns = rig.vehicle.touchdowns();
       result.touchdown_speed_mps = std::max(result.touchdown_speed_mps, rig.vehicle.touchdown_speed_mps());
@@ -264,7 +256,7 @@ FlyResult run_fly(const FlyConfig& config) {
     {
       const test::AllocationScope scope;
       cmd = fc.step(in, 1.0 / 100.0);
-      (void)rig.link.send_setpoint(to_setpoint(cmd));
+      (void)rig.link.send_setpoint(control::to_setpoint(cmd));
       result.control_allocations += scope.allocations();
     }
 
