@@ -74,7 +74,7 @@ void ImuTask::step(std::int64_t t_ns) {
     fast.t_ns = predictor_.time_ns();
     fast.frame_id = predictor_.frame_id();
     fast.x = predictor_.state();
-    fast.a_nav_mps2 = fast.x.q_nav_body * (sample.f_body_mps2 - fast.x.accel_bias_mps2) + predictor_.gravity_nav();
+    fast.a_nav_mps2 = estimation::measured_acceleration_nav(fast.x, sample.f_body_mps2, predictor_.gravity_nav());
     channels_.fast_state.write(fast);
   }
   publish_altitude(t_ns, info.pressure_mbar);

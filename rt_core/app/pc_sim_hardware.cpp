@@ -49,24 +49,20 @@ PcSimHardware::PcSimHardware(const PcSimOptions& options)
       trigger_gpio_(one_line(options.trigger_line), mock::TimeMode::kRealTime),
       can_(2, mock::MockCanBusOptions{mock::TimeMode::kRealTime, 64}),
       autopilot_(can_.endpoint(1)),
-      baro_rng_(sim::derive_seed(options.seed, 103)) {
+      baro_(sim::BaroOptions{.sigma_m = options.baro_sigma_m, .rate_hz = options.baro_rate_hz,
+                             .first_sample_ns = truth_.state().t_ns},
+            sim::derive_seed(options.seed, 103)) {
   (void)autopilot_.start();
   start_ns_ = truth_.state().t_ns;
-  next_baro_ns_ = start_ns_;
-}
-
-void PcSimHardware::sample_pressure(const sim::TruthState& truth) {
-  if (truth.t_ns < next_baro_ns_) return;  // the sensor holds its last conversion
-  next_baro_ns_ += std::llround(1e9 / options_.baro_rate_hz);
-  const double h_m = truth.p_nav_body_m.z() + options_.baro_sigma_m * baro_normal_(baro_rng_);
-  pressure_mbar_ = estimation::barometric_pressure_mbar(h_m, kDatumPressure_mbar);
 }
 
 void PcSimHardware::tick(RtChannels& channels) {
   const sim::TruthState& truth = truth_.step(control::to_command(autopilot_.applied_command()));
   const std::int64_t t_ns = to_monotonic_ns(truth.t_ns);
   const estimation::ImuSample m = imu_model_.measure(truth);
-  sample_pressure(truth);
+  if (const auto b = baro_.update(truth)) {  // between conversions the sensor holds its value
+    pressure_mbar_ = estimation::barometric_pressure_mbar(b->height_m, kDatumPressure_mbar);
+  }
   imu_bus_.publish({t_ns, m.omega_body_radps, m.f_body_mps2, pressure_mbar_});
   data_ready_gpio_.inject_edge(t_ns, options_.data_ready_line, hal::Edge::kRising);  // the chip's DIO1
 

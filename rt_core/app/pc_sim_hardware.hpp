@@ -20,7 +20,6 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <random>
 
 #include "hal/mock/devices/adis16407/adis16407_model.hpp"
 #include "hal/mock/devices/can/mock_can_bus.hpp"
@@ -28,7 +27,7 @@
 #include "hal/mock/devices/gpio/mock_gpio_edge_input.hpp"
 #include "hal/mock/world/camera_trigger.hpp"
 #include "hal/mock/world/imu_model.hpp"
-#include "hal/mock/world/unit_normal.hpp"
+#include "hal/mock/world/baro_model.hpp"
 #include "rt_core/app/pc_sim_truth.hpp"
 #include "rt_core/app/rt_channels.hpp"
 #include "rt_core/executive/seqlock.hpp"
@@ -130,8 +129,6 @@ class PcSimHardware {
   [[nodiscard]] std::uint64_t exposures() const { return exposures_.load(std::memory_order_relaxed); }
 
  private:
-  void sample_pressure(const sim::TruthState& truth);
-
   PcSimOptions options_;
   PcSimTruth truth_;
   sim::ImuModel imu_model_;
@@ -145,9 +142,7 @@ class PcSimHardware {
   std::int64_t t0_ns_ = 0;
   std::int64_t start_ns_ = 0;  ///< simulated time of the first flown tick's start
   std::atomic<std::uint64_t> exposures_{0};
-  std::mt19937_64 baro_rng_;
-  sim::UnitNormal baro_normal_;
-  std::int64_t next_baro_ns_ = 0;
+  sim::BaroModel baro_;  ///< the chip's pressure sensor, as the height it reads
   double pressure_mbar_ = kDatumPressure_mbar;
   static constexpr double kDatumPressure_mbar = 1013.25;
 };

@@ -1,6 +1,5 @@
 #include "rt_core/app/pc_sim_truth.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "hal/mock/world/seed_streams.hpp"
@@ -25,12 +24,7 @@ const sim::TruthState& PcSimTruth::step(const control::AttitudeThrustCommand& ap
     const sim::MissionEvent& e = mission_->events[next_event_++];
     if (e.kind == sim::MissionEvent::Kind::kDisturbanceStep) vehicle_->set_external_force_nav(e.force_nav_n);
   }
-  const sim::TruthState& s = vehicle_->step(applied);
-  if (vehicle_->touchdowns() != touchdowns_) {
-    touchdowns_ = vehicle_->touchdowns();
-    max_touchdown_speed_mps_ = std::max(max_touchdown_speed_mps_, vehicle_->touchdown_speed_mps());
-  }
-  return s;
+  return vehicle_->step(applied);
 }
 
 const sim::TruthState& PcSimTruth::state() const { return flight_ ? flight_->state() : vehicle_->state(); }

@@ -35,15 +35,15 @@ class PcSimTruth {
   /// Closed loop: the vehicle (nullptr for the thesis flight).
   [[nodiscard]] const sim::SimulatedQuadrotor* vehicle() const { return vehicle_.get(); }
   /// Closed loop: true vertical speed of the hardest touchdown so far.
-  [[nodiscard]] double max_touchdown_speed_mps() const { return max_touchdown_speed_mps_; }
+  [[nodiscard]] double max_touchdown_speed_mps() const {
+    return vehicle_ ? vehicle_->max_touchdown_speed_mps() : 0.0;
+  }
 
  private:
   std::unique_ptr<sim::ThesisFlight> flight_;
   std::unique_ptr<sim::SimulatedQuadrotor> vehicle_;
   std::optional<sim::Mission> mission_;
   std::size_t next_event_ = 0;
-  std::uint32_t touchdowns_ = 0;
-  double max_touchdown_speed_mps_ = 0.0;
 };
 
 }  // namespace navbox::app

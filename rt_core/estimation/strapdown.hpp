@@ -21,6 +21,14 @@ StrapdownIncrement<S> corrected_increment(const DirectState<S>& x, const math::V
   return {omega_radps - x.gyro_bias_radps, f_mps2 - x.accel_bias_mps2};
 }
 
+/// The acceleration in N that a specific-force sample means for state x:
+/// C_nav_body (f - b_a) + g_nav (the position controller's measured x_dd, eq. 50).
+template <typename S>
+math::Vec3<S> measured_acceleration_nav(const DirectState<S>& x, const math::Vec3<S>& f_mps2,
+                                        const math::Vec3<S>& g_nav) {
+  return x.q_nav_body * (f_mps2 - x.accel_bias_mps2) + g_nav;
+}
+
 /// Advances x by dt_s with the bias-corrected increment (eqs. 24-26).
 template <typename S>
 void strapdown_step(DirectState<S>& x, const StrapdownIncrement<S>& inc, const math::Vec3<S>& g_nav,

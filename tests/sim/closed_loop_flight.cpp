@@ -121,7 +121,7 @@ control::EstimateSample estimate_of(const estimation::LrIns<double>& f, const es
   e.p_nav_m = x.p_nav_body_m;
   e.v_nav_mps = x.v_nav_body_mps;
   e.q_nav_body = x.q_nav_body;
-  e.a_nav_mps2 = x.q_nav_body * (imu.f_body_mps2 - x.accel_bias_mps2) + f.gravity_nav();
+  e.a_nav_mps2 = estimation::measured_acceleration_nav(x, imu.f_body_mps2, f.gravity_nav());
   return e;
 }
 
@@ -160,7 +160,6 @@ FlyResult run_fly(const FlyConfig& config) {
   FlyMetrics metrics(result, config.record);
   const VehicleEnvelope envelope;
 
-  std::uint32_t touchdowns = 0;
   for (long long tick = 1;; ++tick) {
     const std::int64_t now_ns = rig.vehicle.state().t_ns + rig.vehicle.dt_ns();
     const double t_s = double(now_ns) * 1e-9;
@@ -187,10 +186,6 @@ FlyResult run_fly(const FlyConfig& config) {
     }
     rig.autopilot.step(now_ns);
     const TruthState& truth = rig.vehicle.step(control::to_command(rig.autopilot.applied_command()));
-    if (rig.vehicle.touchdowns() != touchdowns) {  // the hardest contact of the flight counts
-      touchdowns = rig.vehicle.touchdowns();
-      result.touchdown_speed_mps = std::max(result.touchdown_speed_mps, rig.vehicle.touchdown_speed_mps());
-    }
     const double clearance_m = mission.obstacles.clearance_m(truth.p_nav_body_m, envelope);
     result.min_clearance_m = std::min(result.min_clearance_m, clearance_m);
 
@@ -290,6 +285,7 @@ FlyResult run_fly(const FlyConfig& config) {
     }
   }
   metrics.finish();
+  result.touchdown_speed_mps = rig.vehicle.max_touchdown_speed_mps();  // the hardest contact counts
   result.crashed = result.min_clearance_m < 0.0 || result.touchdown_speed_mps > 2.0;
   for (int i = 0; i < 3; ++i) result.final_truth_p_m[i] = rig.vehicle.state().p_nav_body_m(i);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -124,6 +124,7 @@ void GroundContact::update_phase(const TruthState& s0, const TruthState& s1_free
     const double vz =
         s0.v_nav_body_mps.z() + lambda * (s1_free.v_nav_body_mps.z() - s0.v_nav_body_mps.z());
     touchdown_speed_mps_ = std::max(0.0, -vz);
+    max_touchdown_speed_mps_ = std::max(max_touchdown_speed_mps_, touchdown_speed_mps_);
   } else if (phase_ != ContactPhase::kAirborne && feet == 0) {
     ++lift_offs_;
   }

@@ -120,6 +120,8 @@ class GroundContact {
   [[nodiscard]] const LandingGear& gear() const { return gear_; }
   /// Vertical speed at the last touchdown [m/s, positive down]; 0 before any.
   [[nodiscard]] double touchdown_speed_mps() const { return touchdown_speed_mps_; }
+  /// The hardest touchdown so far [m/s] (a bounce touches down again, softer).
+  [[nodiscard]] double max_touchdown_speed_mps() const { return max_touchdown_speed_mps_; }
   [[nodiscard]] std::uint32_t touchdowns() const { return touchdowns_; }
   [[nodiscard]] std::uint32_t lift_offs() const { return lift_offs_; }
   /// The contact at the end of the last tick (feet, penetrations, forces).
@@ -149,6 +151,7 @@ class GroundContact {
   Eigen::Vector3d held_force_body_n_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d held_torque_body_nm_ = Eigen::Vector3d::Zero();
   double touchdown_speed_mps_ = 0.0;
+  double max_touchdown_speed_mps_ = 0.0;
   std::uint32_t touchdowns_ = 0;
   std::uint32_t lift_offs_ = 0;
 };

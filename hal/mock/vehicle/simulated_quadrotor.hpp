@@ -82,6 +82,8 @@ class SimulatedQuadrotor {
   [[nodiscard]] bool on_ground() const { return ground_.on_ground(); }
   /// Vertical speed at the last touchdown [m/s, positive down]; 0 before any.
   [[nodiscard]] double touchdown_speed_mps() const { return ground_.touchdown_speed_mps(); }
+  /// The hardest touchdown so far [m/s, positive down].
+  [[nodiscard]] double max_touchdown_speed_mps() const { return ground_.max_touchdown_speed_mps(); }
   [[nodiscard]] std::uint32_t touchdowns() const { return ground_.touchdowns(); }
   [[nodiscard]] std::uint32_t lift_offs() const { return ground_.lift_offs(); }
 
