@@ -6,18 +6,9 @@
 // both silent. The library's own translation units use fixed-size Eigen types
 // only, which never reach Eigen's malloc.
 
-// Before any Eigen header (as in tests/unit/math/test_ud_no_alloc.cpp).
-namespace navbox::test {
-inline int g_control_eigen_assert_failures = 0;
-inline void control_eigen_assert_hook(bool ok) {
-  if (!ok) ++g_control_eigen_assert_failures;
-}
-}  // namespace navbox::test
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) ::navbox::test::control_eigen_assert_hook(static_cast<bool>(x))
-
-#include <Eigen/Core>
-// Eigen first, so that the hooks above are the ones its headers use.
+// First, before any Eigen header: the counting malloc guard.
+#include "tests/unit/eigen_no_malloc.hpp"
+// Then the rest.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -31,23 +22,7 @@ inline void control_eigen_assert_hook(bool ok) {
 namespace navbox::control {
 namespace {
 
-class NoAllocScope {
- public:
-  NoAllocScope() : eigen_failures_at_start_(test::g_control_eigen_assert_failures) {
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  NoAllocScope(const NoAllocScope&) = delete;
-  NoAllocScope& operator=(const NoAllocScope&) = delete;
-  ~NoAllocScope() { Eigen::internal::set_is_malloc_allowed(true); }
-  [[nodiscard]] std::size_t allocations() const { return counter_.allocations(); }
-  [[nodiscard]] int eigen_failures() const {
-    return test::g_control_eigen_assert_failures - eigen_failures_at_start_;
-  }
-
- private:
-  test::AllocationScope counter_;
-  int eigen_failures_at_start_;
-};
+using test::NoAllocScope;
 
 TEST(ControllerNoAlloc, EigenMallocGuardIsLiveHere) {
   int eigen_failures = 0;

@@ -3,20 +3,9 @@
 // with eigen_assert made active in release builds too) and the counting global
 // operator new (alloc_counter) must both stay silent.
 
-// Before any Eigen header: make Eigen's malloc guard count instead of relying
-// on assert(), which NDEBUG removes. Every other eigen_assert of this
-// translation unit (index ranges, sizes) is counted, and so checked, too.
-namespace navbox::test {
-inline int g_eigen_assert_failures = 0;
-inline void eigen_assert_hook(bool ok) {
-  if (!ok) ++g_eigen_assert_failures;
-}
-}  // namespace navbox::test
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) ::navbox::test::eigen_assert_hook(static_cast<bool>(x))
-
-#include <Eigen/Core>
-// Eigen first, so that the hooks above are the ones its headers use.
+// First, before any Eigen header: the counting malloc guard.
+#include "tests/unit/eigen_no_malloc.hpp"
+// Then the rest.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -35,25 +24,6 @@ namespace {
 
 constexpr int kCapacity = 99;
 constexpr int kMaxNoise = 40;
-
-/// Malloc forbidden to Eigen and allocations counted while alive.
-class NoAllocScope {
- public:
-  NoAllocScope() : eigen_failures_at_start_(g_eigen_assert_failures) {
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  NoAllocScope(const NoAllocScope&) = delete;
-  NoAllocScope& operator=(const NoAllocScope&) = delete;
-  ~NoAllocScope() { Eigen::internal::set_is_malloc_allowed(true); }
-  [[nodiscard]] std::size_t allocations() const { return counter_.allocations(); }
-  [[nodiscard]] int eigen_failures() const {
-    return g_eigen_assert_failures - eigen_failures_at_start_;
-  }
-
- private:
-  AllocationScope counter_;
-  int eigen_failures_at_start_;
-};
 
 TEST(AllocCounter, CountsThisThreadOnly) {
   static int* volatile sink = nullptr;
