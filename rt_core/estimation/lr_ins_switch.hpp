@@ -30,6 +30,13 @@ void LrIns<S, Cov>::build_switch_rows(const SwitchTransform<double>& t,
   pr.q.head(st.noise_count) = st.q.head(st.noise_count);
   const int ref_p = switch_slot >= 0 ? slot_index(switch_slot) + kSlotPos : kPos;
   const int ref_att = switch_slot >= 0 ? slot_index(switch_slot) + kSlotAtt : kAtt;
+  // A reference PRF held unchanged goes to the peak of the triangle before the
+  // triangularization: every pose re-expressed relative to it stays triangular.
+  if (switch_slot >= 0 && slot_index(switch_slot) >= st.computed_rows) {
+    const int first = slot_index(switch_slot) - st.computed_rows;
+    pr.peak_hint_count = kSlotSize;
+    for (int a = 0; a < kSlotSize; ++a) pr.peak_hint[std::size_t(a)] = st.copy_from[std::size_t(first + a)];
+  }
   const math::Mat3<double> rt = t.r_apply.transpose();
   auto add = [&](int final_row0, const math::Mat3<double>& coef, int staged_row0) {
     for (int a = 0; a < 3; ++a) {

@@ -35,6 +35,13 @@ struct GeneralizedPrediction {
   Eigen::Matrix<S, Capacity, MaxNoise, Eigen::RowMajor> g;
   Eigen::Matrix<S, MaxNoise, 1> q;
   std::array<int, Capacity> copy_from{};
+  /// Old states a backend may move to the peak of its triangle first, in this
+  /// order: a hint that does not change the result. A reference switch names
+  /// the reference's states, so that the rows it re-expresses relative to the
+  /// reference stay triangular.
+  static constexpr int kMaxPeakHint = 6;
+  int peak_hint_count = 0;
+  std::array<int, kMaxPeakHint> peak_hint{};
 
   /// Prepares an empty description: zero phi/g rows of the computed part.
   /// Cost is linear in old_size for a fixed number of computed rows.
@@ -47,6 +54,7 @@ struct GeneralizedPrediction {
     new_size = new_n;
     computed_rows = computed;
     noise_count = noise;
+    peak_hint_count = 0;
     for (int i = 0; i < computed; ++i) {
       phi.row(i).head(old_n).setZero();
       g.row(i).head(noise).setZero();
@@ -70,6 +78,10 @@ struct GeneralizedPrediction {
           copy_from[static_cast<std::size_t>(i)] >= old_size) {
         return false;
       }
+    }
+    if (peak_hint_count < 0 || peak_hint_count > kMaxPeakHint) return false;
+    for (int h = 0; h < peak_hint_count; ++h) {
+      if (peak_hint[std::size_t(h)] < 0 || peak_hint[std::size_t(h)] >= old_size) return false;
     }
     for (int i = 0; i < computed_rows; ++i) {
       if (!phi.row(i).head(old_size).allFinite() || !g.row(i).head(noise_count).allFinite()) {

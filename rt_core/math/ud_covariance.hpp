@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "rt_core/math/generalized_prediction.hpp"
+#include "rt_core/math/gram_schmidt_kernels.hpp"
 #include "rt_core/math/ud_factorize.hpp"
 
 namespace navbox::math {
@@ -78,7 +79,8 @@ class UdCovariance {
 
   /// U+ D+ U+^T = Phi~ U D U^T Phi~^T + G~ Q G~^T by one modified weighted
   /// Gram-Schmidt triangularization of Y = [Phi~ U, G~], weights diag(D, Q).
-  /// Copied rows that form the old peak of the triangle are kept as they are.
+  /// Copied rows that form the old peak of the triangle are kept as they are;
+  /// the other rows are triangularized with their zero columns skipped.
   bool predict() {
     const Prediction& pr = prediction_;
     if (!pr.valid() || pr.old_size != n_) return false;
@@ -87,31 +89,50 @@ class UdCovariance {
     const int c = pr.computed_rows;
     const int nq = pr.noise_count;
     const int copies = m - c;
+    // Old states named by the hint go to the peak first; pos_(s) is where old
+    // state s is in the reordered factor.
+    for (int s = 0; s < n; ++s) pos_(s) = state_at_(s) = s;
+    for (int h = 0; h < pr.peak_hint_count; ++h) {
+      const int moved = pr.peak_hint[std::size_t(h)];
+      const int p = pos_(moved);
+      move_to_peak(p);
+      for (int q = p; q + 1 < n; ++q) pos_(state_at_(q) = state_at_(q + 1)) = q;
+      pos_(state_at_(n - 1) = moved) = n - 1;
+    }
     int t = 0;  // length of the unchanged peak
-    while (t < copies && pr.copy_from[std::size_t(copies - 1 - t)] == n - 1 - t) ++t;
+    while (t < copies && pos_(pr.copy_from[std::size_t(copies - 1 - t)]) == n - 1 - t) ++t;
     const int s0 = n - t;  // old peak columns [s0, n)
     const int r = m - t;   // rows to triangularize
     const int o_old = offset();
     const int o_new = Capacity - m;
 
     // Rows of Y, with the peak columns read off directly: their orthogonalized
-    // rows are unit vectors, so U+(i, peak) is the entry of Y itself.
+    // rows are unit vectors, so U+(i, peak) is the entry of Y itself. Each row
+    // carries the column interval [lo, hi) outside which it is zero: U is
+    // triangular, so row s of U starts at column s, and only computed rows
+    // carry noise.
     for (int i = 0; i < r; ++i) {
       S* yi = y_.row(i).data();
       for (int k = 0; k < n + nq; ++k) yi[k] = S(0);
+      int lo = s0;
       if (i < c) {
-        for (int s = 0; s < n; ++s) {
-          const S a = pr.phi(i, s);
+        for (int old = 0; old < n; ++old) {
+          const S a = pr.phi(i, old);
           if (a == S(0)) continue;
+          const int s = pos_(old);
+          lo = std::min(lo, s);
           const S* us = u_.row(o_old + s).data() + o_old;
           for (int k = s; k < n; ++k) yi[k] += a * us[k];
         }
         for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
       } else {
-        const int s = pr.copy_from[std::size_t(i - c)];
+        const int s = pos_(pr.copy_from[std::size_t(i - c)]);
+        lo = std::min(lo, s);
         const S* us = u_.row(o_old + s).data() + o_old;
         for (int k = s; k < n; ++k) yi[k] = us[k];
       }
+      lo_(i) = lo;
+      hi_(i) = lo < s0 ? s0 : 0;
     }
     // Weights of the columns that take part in the triangularization; noise
     // columns of zero variance contribute nothing and are left out.
@@ -127,35 +148,16 @@ class UdCovariance {
       S* yi = y_.row(i).data();
       S* ui = u_.row(o_new + i).data() + o_new;
       for (int k = 0; k < t; ++k) ui[r + k] = yi[s0 + k];
-      for (int k = s0; k < width; ++k) yi[k] = yi[n + noise_column_(k - s0)];
-    }
-    // Old D of the peak is needed below; it lives at the same physical place.
-    // Modified weighted Gram-Schmidt, from the last row upwards.
-    for (int j = r - 1; j >= 0; --j) {
-      S* yj = y_.row(j).data();
-      // Dots through Eigen: vectorized with independent partial sums (a plain
-      // loop is one serial chain of dependent adds, GCC keeps FP order).
-      const ConstRow row_j(yj, width);
-      wy_.head(width) = w_.head(width).cwiseProduct(row_j);
-      const S dj = wy_.head(width).dot(row_j);
-      S* uj = u_.row(o_new + j).data() + o_new;
-      uj[j] = S(1);
-      if (!(dj > std::numeric_limits<S>::min())) {
-        d_(o_new + j) = S(0);
-        for (int i = 0; i < j; ++i) u_(o_new + i, o_new + j) = S(0);
-        continue;
-      }
-      d_(o_new + j) = dj;
-      const S inv = S(1) / dj;
-      for (int i = 0; i < j; ++i) {
-        S* yi = y_.row(i).data();
-        const S uij = ConstRow(yi, width).dot(wy_.head(width)) * inv;
-        u_(o_new + i, o_new + j) = uij;
-        if (uij != S(0)) {
-          for (int k = 0; k < width; ++k) yi[k] -= uij * yj[k];
+      for (int k = s0; k < width; ++k) {
+        yi[k] = yi[n + noise_column_(k - s0)];
+        if (yi[k] != S(0)) {
+          lo_(i) = std::min(lo_(i), k);
+          hi_(i) = k + 1;
         }
       }
+      if (hi_(i) == 0) lo_(i) = 0;  // an all-zero row
     }
+    triangularize(r, width, o_new);
     n_ = m;
     return true;
   }
@@ -274,7 +276,126 @@ class UdCovariance {
 
  private:
   [[nodiscard]] int offset() const { return Capacity - n_; }
-  using ConstRow = Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+
+  /// Moves logical state p of the current factor to the last index (the
+  /// peak), the states after it one up, as the adjacent swaps (p, p+1), ...,
+  /// (n-2, n-1). A swap of x_i (row [1, a, t_i], d1) below x_{i+1} ([1, t_{i+1}],
+  /// d2) gives d2' = d1 + a^2 d2 for x_i, d1' = d1 d2 / d2' and U(i, i+1) = b =
+  /// a d2 / d2' for x_{i+1}; the tails stay, and every row above mixes its two
+  /// columns as (c_i, c_{i+1}) -> (c_{i+1} - a c_i, (d1 / d2') c_i + b c_{i+1}).
+  /// The moved row's tail is untouched by the swaps, so all parameters come
+  /// first, then each row applies its chain of column mixes in one sweep.
+  void move_to_peak(int p) {
+    const int n = n_, o = offset();
+    if (p < 0 || p >= n - 1) return;
+    S dm = d_(o + p);
+    for (int i = p; i + 1 < n; ++i) {
+      const S a = u_(o + p, o + i + 1), d2 = d_(o + i + 1);
+      const S d2n = dm + a * a * d2;
+      const bool zero = !(d2n > S(0));  // then dm = 0 and a^2 d2 = 0
+      swap_a_(i) = a;
+      swap_b_(i) = zero ? S(0) : a * d2 / d2n;
+      swap_c_(i) = zero ? S(1) : dm / d2n;
+      newd_(i) = zero ? d2 : dm * d2 / d2n;
+      dm = d2n;
+    }
+    auto mix = [&](S* row, int from, S x, const S* in, S* out) {
+      for (int i = from; i + 1 < n; ++i) {
+        const S y = in[i + 1];
+        out[i] = y - swap_a_(i) * x;
+        x = swap_c_(i) * x + swap_b_(i) * y;
+      }
+      row[n - 1] = x;
+    };
+    for (int k = 0; k < p; ++k) {  // rows above stay where they are
+      S* row = u_.row(o + k).data() + o;
+      mix(row, p, row[p], row, row);
+    }
+    for (int k = p + 1; k < n; ++k) {  // rows below move up one, and left one
+      const S* in = u_.row(o + k).data() + o;
+      S* out = u_.row(o + k - 1).data() + o;
+      out[k - 1] = S(1);
+      mix(out, k, swap_b_(k - 1), in, out);
+    }
+    u_(o + n - 1, o + n - 1) = S(1);
+    for (int i = p; i + 1 < n; ++i) d_(o + i) = newd_(i);
+    d_(o + n - 1) = dm;
+  }
+
+  /// Widens row i's nonzero interval [lo, hi) by [begin, end).
+  void widen(int i, int begin, int end) {
+    if (hi_(i) <= lo_(i)) {
+      lo_(i) = begin;
+      hi_(i) = end;
+    } else {
+      lo_(i) = std::min(lo_(i), begin);
+      hi_(i) = std::max(hi_(i), end);
+    }
+  }
+
+  /// Modified weighted Gram-Schmidt of rows [0, r) of y_ (columns [0, width),
+  /// weights w_, row i zero outside [lo_(i), hi_(i))), from the last row
+  /// upwards, into rows and columns [0, r) of U+ and D+ at offset o. Dots and
+  /// subtractions run over the intersection and the support of the pivot
+  /// only, and the subtraction of pivot j is fused with the dot product for
+  /// pivot j - 1, so each row is swept once per pivot.
+  void triangularize(int r, int width, int o) {
+    namespace gs = gram_schmidt;
+    if (r == 0) return;
+    S* wy = wy_.data();
+    wy_.head(width).setZero();
+    int plo = 0, phi = 0;  // nonzero interval of the weighted pivot row in wy_
+    auto load_pivot = [&](int j) {
+      const S* yj = y_.row(j).data();
+      for (int k = plo; k < phi; ++k) wy[k] = S(0);
+      plo = lo_(j);
+      phi = hi_(j);
+      for (int k = plo; k < phi; ++k) wy[k] = w_(k) * yj[k];
+      return gs::dot(wy, yj, plo, phi);
+    };
+    auto dot_with_pivot = [&](int i) {
+      return gs::dot(y_.row(i).data(), wy, std::max(lo_(i), plo), std::min(hi_(i), phi));
+    };
+    int j = r - 1;
+    S dj = load_pivot(j);
+    for (int i = 0; i < j; ++i) coef_(i) = dot_with_pivot(i);
+    for (;;) {
+      // Column j of U+ (coef_ turns from dot products into U+(i, j)) and D+(j).
+      const bool degenerate = !(dj > std::numeric_limits<S>::min());
+      const S inv = degenerate ? S(0) : S(1) / dj;
+      d_(o + j) = degenerate ? S(0) : dj;
+      u_(o + j, o + j) = S(1);
+      for (int i = 0; i < j; ++i) {
+        coef_(i) *= inv;
+        u_(o + i, o + j) = coef_(i);
+      }
+      if (j == 0) break;
+      const S* vj = y_.row(j).data();
+      const int vlo = lo_(j), vhi = hi_(j);
+      if (coef_(j - 1) != S(0)) {  // the next pivot row is complete first
+        gs::axpy(y_.row(j - 1).data(), coef_(j - 1), vj, vlo, vhi);
+        widen(j - 1, vlo, vhi);
+      }
+      dj = load_pivot(j - 1);
+      for (int i = 0; i < j - 1; ++i) {
+        const S uij = coef_(i);
+        if (uij == S(0) || vhi <= vlo) {
+          coef_(i) = dot_with_pivot(i);
+          continue;
+        }
+        S* yi = y_.row(i).data();
+        widen(i, vlo, vhi);
+        const int dlo = std::max(lo_(i), plo), dhi = std::min(hi_(i), phi);
+        if (dhi <= dlo) {
+          gs::axpy(yi, uij, vj, vlo, vhi);
+          coef_(i) = S(0);
+        } else {
+          coef_(i) = gs::axpy_dot(yi, uij, vj, wy, std::min(vlo, dlo), std::max(vhi, dhi));
+        }
+      }
+      --j;
+    }
+  }
 
   int n_ = 0;
   Eigen::Matrix<S, Capacity, Capacity, Eigen::RowMajor> u_;
@@ -285,6 +406,10 @@ class UdCovariance {
   Eigen::Matrix<S, Capacity + MaxNoise, 1> w_;
   Eigen::Matrix<S, Capacity + MaxNoise, 1> wy_;
   Eigen::Matrix<int, MaxNoise, 1> noise_column_;
+  Eigen::Matrix<int, Capacity, 1> lo_, hi_;  ///< nonzero column interval of each row of y_
+  Eigen::Matrix<S, Capacity, 1> coef_;       ///< dot products with the pivot, then U+(i, pivot)
+  Eigen::Matrix<int, Capacity, 1> pos_, state_at_;  ///< old state <-> place after peak hints
+  Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_;  ///< move_to_peak parameters
   Eigen::Matrix<S, Capacity, 1> f_, v_, k_;
   mutable Eigen::Matrix<S, kMaxMeasurement, Capacity, Eigen::RowMajor> hu_;
   mutable Eigen::Matrix<S, Capacity, 1> hud_;

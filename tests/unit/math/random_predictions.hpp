@@ -108,6 +108,7 @@ struct PredictionSpec {
   Eigen::MatrixXd g;    ///< computed rows x noise count
   Eigen::VectorXd q;
   std::vector<int> copy_from;  ///< new_size - computed rows entries
+  std::vector<int> peak_hint;  ///< old states the backend may move to its peak first
 
   [[nodiscard]] int computed() const { return int(phi.rows()); }
   [[nodiscard]] int noise() const { return int(q.size()); }
@@ -124,6 +125,8 @@ bool fill(const PredictionSpec& spec, Prediction& pr) {
   }
   for (int k = 0; k < spec.noise(); ++k) pr.q(k) = S(spec.q(k));
   for (std::size_t i = 0; i < spec.copy_from.size(); ++i) pr.copy_from[i] = spec.copy_from[i];
+  pr.peak_hint_count = int(spec.peak_hint.size());
+  for (std::size_t h = 0; h < spec.peak_hint.size(); ++h) pr.peak_hint[h] = spec.peak_hint[h];
   return true;
 }
 
@@ -242,6 +245,7 @@ inline PredictionSpec reference_switch(Rng& rng, int n, int ref, double noise_sc
   s.g = Eigen::MatrixXd::Zero(s.new_size, kMain);
   s.g.topRows(kMain) = randn(rng, kMain, kMain);
   s.q = random_q(rng, kMain, noise_scale);
+  for (int a = 0; a < kSlot; ++a) s.peak_hint.push_back(r0 + a);  // as LrIns does
   return s;
 }
 

@@ -250,6 +250,26 @@ TYPED_TEST(UdCovarianceTest, ReferenceSwitch) {
   }
 }
 
+// The peak hint reorders the old factor (adjacent swaps) before the
+// triangularization; the result must not depend on it: any states, in any
+// order, repeated, the main state's, the peak's own, with and without
+// zero-variance states.
+TYPED_TEST(UdCovarianceTest, PeakHintChangesNothing) {
+  for (int trial = 0; trial < 16; ++trial) {
+    const int n = trial < 4 ? kCapacity : slot_index(uniform_int(this->rng, 0, 14));
+    this->init(trial % 3 == 2 ? random_singular_psd(this->rng, n, 3, 2) : random_psd(this->rng, n));
+    PredictionSpec spec = trial % 2 == 0 ? random_propagation(this->rng, n)
+                                         : marginalization(n, uniform_int(this->rng, 0, std::max(0, slot_count(n) - 1)));
+    if (slot_count(n) == 0 && trial % 2 == 1) spec = random_propagation(this->rng, n);
+    const int hints = uniform_int(this->rng, 1, 6);
+    for (int h = 0; h < hints; ++h) spec.peak_hint.push_back(uniform_int(this->rng, 0, n - 1));
+    if (trial == 5) spec.peak_hint = {n - 1, n - 1, 0};
+    this->predict(spec);
+    EXPECT_LT(this->err(), this->kTol) << "trial " << trial << " n=" << n;
+    EXPECT_TRUE(this->ud->valid());
+  }
+}
+
 TYPED_TEST(UdCovarianceTest, FullCapacity) {
   const int n = kCapacity - kSlot;
   this->init(random_psd(this->rng, n));

@@ -1,0 +1,63 @@
+// Inner loops of the modified weighted Gram-Schmidt triangularization
+// (UdCovariance::predict) on rows of contiguous scalars, vectorized through
+// Eigen's packet layer (SSE2/AVX on x86, NEON on ARM, scalar elsewhere) with
+// independent partial sums: a plain loop is one serial chain of dependent
+// adds, because GCC keeps the floating-point order.
+//
+// axpy_dot fuses the two sweeps that one-pass MGS makes over a row for two
+// consecutive pivots: the subtraction of pivot j and the dot product with
+// the weighted next pivot j-1, so every row is read once per pivot.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace navbox::math::gram_schmidt {
+
+/// sum_k a[k] b[k] over [begin, end).
+template <typename S>
+S dot(const S* a, const S* b, int begin, int end) {
+  if (end <= begin) return S(0);
+  using Map = Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+  return Map(a + begin, end - begin).dot(Map(b + begin, end - begin));
+}
+
+/// y[k] -= u v[k] over [begin, end).
+template <typename S>
+void axpy(S* y, S u, const S* v, int begin, int end) {
+  if (end <= begin) return;
+  using Map = Eigen::Map<Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+  using ConstMap = Eigen::Map<const Eigen::Matrix<S, Eigen::Dynamic, 1>>;
+  Map(y + begin, end - begin) -= u * ConstMap(v + begin, end - begin);
+}
+
+/// y[k] -= u v[k], then sum_k y[k] wv[k], in one sweep over [begin, end).
+/// The caller guarantees v and wv are zero wherever only the other applies.
+template <typename S>
+S axpy_dot(S* y, S u, const S* v, const S* wv, int begin, int end) {
+  namespace ei = Eigen::internal;
+  using P = typename ei::packet_traits<S>::type;
+  constexpr int kLanes = ei::packet_traits<S>::size;
+  int k = begin;
+  S tail = S(0);
+  if constexpr (kLanes > 1) {
+    const P pu = ei::pset1<P>(u);
+    P acc0 = ei::pset1<P>(S(0)), acc1 = acc0;
+    for (; k + 2 * kLanes <= end; k += 2 * kLanes) {
+      const P y0 = ei::psub(ei::ploadu<P>(y + k), ei::pmul(pu, ei::ploadu<P>(v + k)));
+      const P y1 = ei::psub(ei::ploadu<P>(y + k + kLanes),
+                            ei::pmul(pu, ei::ploadu<P>(v + k + kLanes)));
+      ei::pstoreu(y + k, y0);
+      ei::pstoreu(y + k + kLanes, y1);
+      acc0 = ei::padd(acc0, ei::pmul(y0, ei::ploadu<P>(wv + k)));
+      acc1 = ei::padd(acc1, ei::pmul(y1, ei::ploadu<P>(wv + k + kLanes)));
+    }
+    tail = ei::predux(ei::padd(acc0, acc1));
+  }
+  for (; k < end; ++k) {
+    y[k] -= u * v[k];
+    tail += y[k] * wv[k];
+  }
+  return tail;
+}
+
+}  // namespace navbox::math::gram_schmidt
