@@ -76,6 +76,9 @@ struct InitialSigmas {
 
 enum class SlotKind : std::uint8_t { kClone, kPrf };
 
+/// Trigger line of the clone a switch into the current pose takes (no sensor's).
+inline constexpr std::uint32_t kReferenceCloneLine = 0xFFFF'FFFFU;
+
 template <typename S>
 struct Slot {
   SlotKind kind = SlotKind::kClone;
@@ -138,7 +141,12 @@ class LrIns {
 
   /// Requests a reference switch into the PRF of `landmark` at the next cycle.
   Result request_switch_to_prf(std::uint32_t landmark, SwitchRotation rotation);
-  /// Requests a reference switch into the current body pose at the next cycle.
+  /// Requests a reference switch into the current body pose, as a switch
+  /// into an augmented robot pose (Paper 4 §5): the next cycle clones the body
+  /// pose at the end of its interval (line kReferenceCloneLine), the cycle
+  /// after it switches into that clone and marginalizes it. The reference is
+  /// exactly the body pose at the first cycle's end; the switch itself stays
+  /// a switch into a state held unchanged, whose triangularization is cheap.
   Result request_switch_to_current_pose(SwitchRotation rotation);
 
   /// One filter cycle: the generalized prediction over the IMU steps since the
@@ -190,6 +198,10 @@ class LrIns {
     bool into_prf = false;
     std::uint32_t landmark = 0;
     SwitchRotation rotation = SwitchRotation::kYawOnly;
+    bool reference_cloned = false;  ///< into the pose: its clone is in a slot
+    std::uint64_t reference_seq = 0;
+    [[nodiscard]] bool ready() const { return into_prf || reference_cloned; }
+    [[nodiscard]] bool wants_pose_clone() const { return !into_prf && !reference_cloned; }
   };
   struct PendingAugmentation {
     PrfObservation observation;
@@ -210,8 +222,11 @@ class LrIns {
   Result enqueue(const Measurement& m);
 
   // Prediction (lr_ins_prediction.hpp).
-  void plan_slots(int triggers_due, std::array<bool, kMaxSlots>& keep, int& accepted_triggers);
-  int replay_imu_steps(int accepted_triggers, std::array<SlotPose<double>, kMaxClonesPerCycle>& poses,
+  void plan_slots(int triggers_due, bool& pose_clone, std::array<bool, kMaxSlots>& keep,
+                  int& accepted_triggers);
+  [[nodiscard]] bool is_switch_target(const Slot<double>& s) const;
+  int replay_imu_steps(int accepted_triggers, bool pose_clone,
+                       std::array<SlotPose<double>, kMaxClonesPerCycle>& poses,
                        std::array<TriggerEvent, kMaxClonesPerCycle>& triggers);
 
   // Reference switch (lr_ins_switch.hpp).
@@ -252,6 +267,7 @@ class LrIns {
   HolderState prf_holder_;
   std::optional<PendingAugmentation> augmentation_;
   std::optional<PendingSwitch> switch_;
+  std::uint64_t reference_clones_ = 0;  ///< seq of the last pose reference clone
   std::optional<std::uint32_t> reference_landmark_;
   std::optional<SwitchEvent> switch_event_;
   std::uint32_t frame_id_ = 0;

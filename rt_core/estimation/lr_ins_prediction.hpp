@@ -10,19 +10,31 @@ namespace navbox::estimation {
 /// the switch target); if clone capacity is still short, the oldest clones
 /// that are no source's keyframe are evicted; triggers beyond that are
 /// refused (kCloneCapacityFull).
+/// The slot a ready switch goes into: the PRF, or the pose reference clone.
 template <typename S, typename Cov>
-void LrIns<S, Cov>::plan_slots(int triggers_due, std::array<bool, kMaxSlots>& keep,
-                               int& accepted_triggers) {
+bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
+  if (!switch_ || !switch_->ready()) return false;
+  if (switch_->into_prf) return s.kind == SlotKind::kPrf && s.landmark == switch_->landmark;
+  return s.kind == SlotKind::kClone && s.line == kReferenceCloneLine &&
+         s.seq == switch_->reference_seq;
+}
+
+/// pose_clone: this prediction also takes the clone a switch into the
+/// current pose goes into next cycle; it has a slot before any trigger.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::plan_slots(int triggers_due, bool& pose_clone,
+                               std::array<bool, kMaxSlots>& keep, int& accepted_triggers) {
   int clones = 0, prfs = 0;
   for (int i = 0; i < slot_count_; ++i) {
     const auto& s = slots_[std::size_t(i)];
-    keep[std::size_t(i)] = retained(s) || (augmentation_ && augmentation_->clone_slot == i);
+    keep[std::size_t(i)] = retained(s) || is_switch_target(s) ||
+                           (augmentation_ && augmentation_->clone_slot == i);
     if (keep[std::size_t(i)]) (s.kind == SlotKind::kClone ? clones : prfs) += 1;
   }
   if (augmentation_ && prfs >= kMaxPrfs) {
     for (int i = slot_count_ - 1; i >= 0; --i) {
       const auto& s = slots_[std::size_t(i)];
-      const bool target = switch_ && switch_->into_prf && switch_->landmark == s.landmark;
+      const bool target = is_switch_target(s);
       if (s.kind == SlotKind::kPrf && keep[std::size_t(i)] && !target) {
         keep[std::size_t(i)] = false;
         --prfs;
@@ -31,10 +43,11 @@ void LrIns<S, Cov>::plan_slots(int triggers_due, std::array<bool, kMaxSlots>& ke
       }
     }
   }
-  const int want = std::min(triggers_due, kMaxClonesPerCycle);
-  for (int i = slot_count_ - 1; i >= 0 && clones + want > kMaxClones; --i) {
+  const int extra = pose_clone ? 1 : 0;
+  const int want = std::min(triggers_due, kMaxClonesPerCycle - extra);
+  for (int i = slot_count_ - 1; i >= 0 && clones + want + extra > kMaxClones; --i) {
     const auto& s = slots_[std::size_t(i)];
-    if (s.kind != SlotKind::kClone || !keep[std::size_t(i)]) continue;
+    if (s.kind != SlotKind::kClone || !keep[std::size_t(i)] || is_switch_target(s)) continue;
     if (augmentation_ && augmentation_->clone_slot == i) continue;
     bool keyframe = false;
     for (int k = 0; k < options_.odometry_sensors; ++k) {
@@ -47,7 +60,12 @@ void LrIns<S, Cov>::plan_slots(int triggers_due, std::array<bool, kMaxSlots>& ke
     --clones;
     ++counters_.clones_evicted;
   }
-  accepted_triggers = std::max(0, std::min(want, kMaxClones - clones));
+  if (clones + extra > kMaxClones) {  // every clone is a keyframe: no room for the reference
+    pose_clone = false;
+    switch_.reset();
+    rejections_.add(Rejection::kCloneCapacityFull);
+  }
+  accepted_triggers = std::max(0, std::min(want, kMaxClones - clones - (pose_clone ? 1 : 0)));
   for (int i = 0; i < slot_count_; ++i) {
     if (!keep[std::size_t(i)] && slots_[std::size_t(i)].kind == SlotKind::kClone) {
       ++counters_.clones_marginalized;
@@ -58,7 +76,7 @@ void LrIns<S, Cov>::plan_slots(int triggers_due, std::array<bool, kMaxSlots>& ke
 /// Replays the IMU steps of the interval into the accumulated transition and
 /// noise, splitting the step that contains a trigger so the clone is exact.
 template <typename S, typename Cov>
-int LrIns<S, Cov>::replay_imu_steps(int accepted_triggers,
+int LrIns<S, Cov>::replay_imu_steps(int accepted_triggers, bool pose_clone,
                                     std::array<SlotPose<double>, kMaxClonesPerCycle>& poses,
                                     std::array<TriggerEvent, kMaxClonesPerCycle>& triggers) {
   int taps = 0;
@@ -103,6 +121,14 @@ int LrIns<S, Cov>::replay_imu_steps(int accepted_triggers,
     rejections_.add(Rejection::kCloneCapacityFull);
   }
   imu_steps_.clear();
+  if (pose_clone && interval_.tap_clone()) {  // the body pose at the end of the interval
+    poses[std::size_t(taps)] = SlotPose<double>{x_.p_nav_body_m, x_.q_nav_body};
+    TriggerEvent& tr = triggers[std::size_t(taps)];
+    tr.line = kReferenceCloneLine;
+    tr.seq = ++reference_clones_;
+    tr.t_ns = t_end;
+    ++taps;
+  }
   return taps;
 }
 
@@ -113,11 +139,13 @@ void LrIns<S, Cov>::cycle() {
   for (std::size_t i = 0; i < triggers_.size(); ++i) triggers_due += triggers_.at(i).t_ns <= t_imu_ns_;
   std::array<bool, kMaxSlots> keep{};
   int accepted = 0;
-  plan_slots(triggers_due, keep, accepted);
+  bool pose_clone = switch_ && switch_->wants_pose_clone();
+  const bool switching = switch_ && switch_->ready();
+  plan_slots(triggers_due, pose_clone, keep, accepted);
   std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
   std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
   interval_.reset();
-  const int taps = replay_imu_steps(accepted, tap_pose, tap_trigger);
+  const int taps = replay_imu_steps(accepted, pose_clone, tap_pose, tap_trigger);
   const int aug = augmentation_ ? 1 : 0;
   int survivors = 0;
   for (int i = 0; i < slot_count_; ++i) survivors += keep[std::size_t(i)];
@@ -127,7 +155,7 @@ void LrIns<S, Cov>::cycle() {
   const int new_size = computed + kSlotSize * survivors;
   const int joint = interval_.joint_size();
   const int noise = joint + kSlotSize * aug;
-  auto& pr = switch_ ? staged_ : cov_.prediction();
+  auto& pr = switching ? staged_ : cov_.prediction();
   pr.reset(n, new_size, computed, noise);
 
   interval_.joint_noise(joint_noise_);
@@ -197,22 +225,18 @@ void LrIns<S, Cov>::cycle() {
 
   std::optional<SwitchTransform<double>> transform;
   int switch_slot = -1;
-  if (switch_) {
-    SlotPose<double> ref{x_.p_nav_body_m, x_.q_nav_body};
-    if (switch_->into_prf) {
-      for (int i = 0; i < count; ++i) {
-        if (next[std::size_t(i)].kind == SlotKind::kPrf && next[std::size_t(i)].landmark == switch_->landmark) {
-          switch_slot = i;
-        }
-      }
-      if (switch_slot < 0) {
-        rejections_.add(Rejection::kUnknownPrf);
-        switch_.reset();
-        // Fall back to the prediction without switch: move the staged rows over.
-        cov_.prediction() = staged_;
-      } else {
-        ref = next[std::size_t(switch_slot)].pose;
-      }
+  if (switching) {
+    SlotPose<double> ref{};
+    for (int i = 0; i < count; ++i) {
+      if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
+    }
+    if (switch_slot < 0) {
+      rejections_.add(Rejection::kUnknownPrf);
+      switch_.reset();
+      // Fall back to the prediction without switch: move the staged rows over.
+      cov_.prediction() = staged_;
+    } else {
+      ref = next[std::size_t(switch_slot)].pose;
     }
     if (switch_) {
       transform = switch_transform<double>(ref, switch_->rotation);
@@ -225,9 +249,13 @@ void LrIns<S, Cov>::cycle() {
     return;
   }
   ++counters_.predictions;
-  counters_.clones_taken += std::uint64_t(taps);
+  counters_.clones_taken += std::uint64_t(taps - (pose_clone ? 1 : 0));
   if (augmentation_) ++counters_.prfs_augmented;
   augmentation_.reset();
+  if (pose_clone) {  // the switch into it is ready for the next cycle
+    switch_->reference_cloned = true;
+    switch_->reference_seq = reference_clones_;
+  }
   if (switch_slot >= 0) {
     for (int i = switch_slot; i + 1 < count; ++i) next[std::size_t(i)] = next[std::size_t(i + 1)];
     --count;

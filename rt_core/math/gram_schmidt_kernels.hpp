@@ -60,4 +60,40 @@ S axpy_dot(S* y, S u, const S* v, const S* wv, int begin, int end) {
   return tail;
 }
 
+/// axpy_dot on kRows rows at once against the same v and wv: the loads of v
+/// and wv are shared and the rows' sums are independent chains.
+template <typename S, int kRows>
+void axpy_dot_rows(S* const* y, const S* u, const S* v, const S* wv, int begin, int end,
+                   S* dots) {
+  namespace ei = Eigen::internal;
+  using P = typename ei::packet_traits<S>::type;
+  constexpr int kLanes = ei::packet_traits<S>::size;
+  int k = begin;
+  S tail[kRows];
+  for (int r = 0; r < kRows; ++r) tail[r] = S(0);
+  if constexpr (kLanes > 1) {
+    P pu[kRows], acc[kRows];
+    for (int r = 0; r < kRows; ++r) {
+      pu[r] = ei::pset1<P>(u[r]);
+      acc[r] = ei::pset1<P>(S(0));
+    }
+    for (; k + kLanes <= end; k += kLanes) {
+      const P pv = ei::ploadu<P>(v + k), pw = ei::ploadu<P>(wv + k);
+      for (int r = 0; r < kRows; ++r) {
+        const P yr = ei::psub(ei::ploadu<P>(y[r] + k), ei::pmul(pu[r], pv));
+        ei::pstoreu(y[r] + k, yr);
+        acc[r] = ei::padd(acc[r], ei::pmul(yr, pw));
+      }
+    }
+    for (int r = 0; r < kRows; ++r) tail[r] = ei::predux(acc[r]);
+  }
+  for (; k < end; ++k) {
+    for (int r = 0; r < kRows; ++r) {
+      y[r][k] -= u[r] * v[k];
+      tail[r] += y[r][k] * wv[k];
+    }
+  }
+  for (int r = 0; r < kRows; ++r) dots[r] = tail[r];
+}
+
 }  // namespace navbox::math::gram_schmidt

@@ -299,24 +299,37 @@ class UdCovariance {
       newd_(i) = zero ? d2 : dm * d2 / d2n;
       dm = d2n;
     }
-    auto mix = [&](S* row, int from, S x, const S* in, S* out) {
-      for (int i = from; i + 1 < n; ++i) {
-        const S y = in[i + 1];
-        out[i] = y - swap_a_(i) * x;
-        x = swap_c_(i) * x + swap_b_(i) * y;
+    // Column by column, all rows at once: the rows' chains are independent,
+    // so they overlap instead of waiting on one multiply-add after the other.
+    // Rows above p stay in place; a row k below p moves up one and left one
+    // (logical (k, l) -> (k-1, l-1)) and joins at column k with x = b(k-1).
+    // Row k-1's storage is written at column i only after row k-1 itself
+    // has read it (it reads column i+1 at column i).
+    S* const base = u_.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
+    auto row_ptr = [&](int k) { return base + std::ptrdiff_t(k) * Capacity; };
+    for (int k = 0; k < p; ++k) xs_(k) = row_ptr(k)[p];
+    for (int i = p; i + 1 < n; ++i) {
+      const S a = swap_a_(i), b = swap_b_(i), c = swap_c_(i);
+      if (i > p) {
+        xs_(i) = swap_b_(i - 1);
+        row_ptr(i - 1)[i - 1] = S(1);
       }
-      row[n - 1] = x;
-    };
-    for (int k = 0; k < p; ++k) {  // rows above stay where they are
-      S* row = u_.row(o + k).data() + o;
-      mix(row, p, row[p], row, row);
+      for (int k = 0; k < p; ++k) {
+        S* row = row_ptr(k);
+        const S y = row[i + 1];
+        row[i] = y - a * xs_(k);
+        xs_(k) = c * xs_(k) + b * y;
+      }
+      for (int k = p + 1; k <= i; ++k) {
+        const S y = row_ptr(k)[i + 1];
+        row_ptr(k - 1)[i] = y - a * xs_(k);
+        xs_(k) = c * xs_(k) + b * y;
+      }
     }
-    for (int k = p + 1; k < n; ++k) {  // rows below move up one, and left one
-      const S* in = u_.row(o + k).data() + o;
-      S* out = u_.row(o + k - 1).data() + o;
-      out[k - 1] = S(1);
-      mix(out, k, swap_b_(k - 1), in, out);
-    }
+    xs_(n - 1) = swap_b_(n - 2);
+    row_ptr(n - 2)[n - 2] = S(1);
+    for (int k = 0; k < p; ++k) row_ptr(k)[n - 1] = xs_(k);
+    for (int k = p + 1; k < n; ++k) row_ptr(k - 1)[n - 1] = xs_(k);
     u_(o + n - 1, o + n - 1) = S(1);
     for (int i = p; i + 1 < n; ++i) d_(o + i) = newd_(i);
     d_(o + n - 1) = dm;
@@ -377,21 +390,23 @@ class UdCovariance {
         widen(j - 1, vlo, vhi);
       }
       dj = load_pivot(j - 1);
-      for (int i = 0; i < j - 1; ++i) {
-        const S uij = coef_(i);
-        if (uij == S(0) || vhi <= vlo) {
-          coef_(i) = dot_with_pivot(i);
-          continue;
+      // Rows above: minus pivot j (on its support), dot with pivot j - 1 (on
+      // its support), four rows per sweep over the union of both supports;
+      // outside a row's own support the terms are exact zeros.
+      const int begin = std::min(vlo, plo), end = std::max(vhi, phi);
+      constexpr int kGroup = 4;
+      int i = 0;
+      for (; i + kGroup <= j - 1; i += kGroup) {
+        S* rows[kGroup];
+        for (int g = 0; g < kGroup; ++g) {
+          rows[g] = y_.row(i + g).data();
+          if (coef_(i + g) != S(0)) widen(i + g, vlo, vhi);
         }
-        S* yi = y_.row(i).data();
-        widen(i, vlo, vhi);
-        const int dlo = std::max(lo_(i), plo), dhi = std::min(hi_(i), phi);
-        if (dhi <= dlo) {
-          gs::axpy(yi, uij, vj, vlo, vhi);
-          coef_(i) = S(0);
-        } else {
-          coef_(i) = gs::axpy_dot(yi, uij, vj, wy, std::min(vlo, dlo), std::max(vhi, dhi));
-        }
+        gs::axpy_dot_rows<S, kGroup>(rows, coef_.data() + i, vj, wy, begin, end, coef_.data() + i);
+      }
+      for (; i < j - 1; ++i) {
+        if (coef_(i) != S(0)) widen(i, vlo, vhi);
+        coef_(i) = gs::axpy_dot(y_.row(i).data(), coef_(i), vj, wy, begin, end);
       }
       --j;
     }
@@ -409,7 +424,7 @@ class UdCovariance {
   Eigen::Matrix<int, Capacity, 1> lo_, hi_;  ///< nonzero column interval of each row of y_
   Eigen::Matrix<S, Capacity, 1> coef_;       ///< dot products with the pivot, then U+(i, pivot)
   Eigen::Matrix<int, Capacity, 1> pos_, state_at_;  ///< old state <-> place after peak hints
-  Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_;  ///< move_to_peak parameters
+  Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_, xs_;  ///< move_to_peak scratch
   Eigen::Matrix<S, Capacity, 1> f_, v_, k_;
   mutable Eigen::Matrix<S, kMaxMeasurement, Capacity, Eigen::RowMajor> hu_;
   mutable Eigen::Matrix<S, Capacity, 1> hud_;

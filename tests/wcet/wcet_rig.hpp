@@ -164,7 +164,7 @@ class WcetRig {
   [[nodiscard]] static std::uint64_t clone_seq(const Filter& f, int k) {
     int seen = 0;
     for (int i = 0; i < f.slot_count(); ++i) {
-      if (f.slot(i).kind != estimation::SlotKind::kClone) continue;
+      if (f.slot(i).kind != estimation::SlotKind::kClone || f.slot(i).line != kLine) continue;
       if (seen++ == k) return f.slot(i).seq;
     }
     throw std::runtime_error("no clone " + std::to_string(k));

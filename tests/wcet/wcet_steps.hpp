@@ -312,21 +312,27 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
   }
   {
     State st = prfs_at_peak.copy();
+    Rig::require(st.filter->request_switch_to_current_pose(estimation::SwitchRotation::kFull),
+                 "switch into the pose");
+    rig.cycle(st, false);  // clones the reference pose (evicting the oldest clone)
     rig.feed_imu(*st.filter, k);
-    StepInputs in;
-    in.switch_request = SwitchRequest::kIntoCurrentPose;
     ExpectedEffect e;
     e.counters.predictions = 1;
     e.counters.switches = 1;
+    e.slots = estimation::kMaxSlots - 1;
+    e.states = estimation::kStateCapacity - estimation::kSlotSize;
     add("reference_switch_pose",
-        "cycle at 99 states with a full-rotation switch into the current body pose", std::move(st),
-        std::move(in), e);
+        "cycle at 99 states with a full-rotation switch into the current body pose (into its "
+        "clone, taken the cycle before, at the top of the slots: moved to the peak)",
+        std::move(st), StepInputs{}, e);
   }
   {
     State st = prfs_at_peak.copy();
     const std::uint64_t newest = Rig::newest_clone_seq(st);
     Rig::require(st.filter->add_prf(rig.prf_observation(*st.filter, 3, newest)), "PRF sighting");
-    rig.cycle(st, false);  // queues the augmentation
+    Rig::require(st.filter->request_switch_to_current_pose(estimation::SwitchRotation::kFull),
+                 "switch into the pose");
+    rig.cycle(st, false);  // clones the reference pose, queues the augmentation
     rig.feed_imu(*st.filter, k - 1);
     const auto& f = *st.filter;
     StepInputs in;
@@ -340,7 +346,6 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     const std::uint64_t c1 = Rig::clone_seq(f, 1), c2 = Rig::clone_seq(f, 2);
     in.delta_poses.push_back(rig.delta_pose(f, c1, newest, {c1, newest}));
     in.delta_poses.push_back(rig.delta_pose(f, c2, newest, {c2, c1, newest}));
-    in.switch_request = SwitchRequest::kIntoCurrentPose;
     ExpectedEffect e;
     e.counters.predictions = 1;
     e.counters.clones_taken = 1;
@@ -350,10 +355,12 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     e.counters.prfs_dropped = 1;
     e.counters.switches = 1;
     e.counters.delta_pose_updates = 2;
+    e.slots = estimation::kMaxSlots - 1;
+    e.states = estimation::kStateCapacity - estimation::kSlotSize;
     add("worst_cycle",
         "one cycle at 99 states: strapdown step + trigger (clone, eviction) + PRF augmentation "
-        "(drop) + prediction + "
-        "reference switch + two 6-D delta-pose updates",
+        "(drop) + prediction + full-rotation switch into the current pose (its clone, taken the "
+        "cycle before) + two 6-D delta-pose updates",
         std::move(st), std::move(in), e);
   }
   return steps;

@@ -82,7 +82,8 @@ TEST(OutputPredictor, FollowsAReferenceSwitch) {
     ASSERT_TRUE(predictor.add_sample(tick.imu));
   }
   ASSERT_FALSE(filter->request_switch_to_current_pose(SwitchRotation::kYawOnly));
-  filter->cycle();
+  filter->cycle();  // clones the reference pose
+  filter->cycle();  // switches into it
   ASSERT_EQ(filter->counters().switches, 1u);
   const auto extra = sim.tick();
   ASSERT_TRUE(predictor.add_sample(extra.imu));

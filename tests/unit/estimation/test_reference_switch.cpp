@@ -92,15 +92,26 @@ class Switch : public ::testing::Test {
 
   /// Switches with no IMU data since the last cycle and checks the covariance
   /// against M P M^T and the direct states against the documented transform.
+  /// Into the pose: the first cycle clones the body pose (the reference),
+  /// the second switches into that clone like into a PRF.
   SwitchTransform<double> switch_and_check(bool into_prf, SwitchRotation rotation) {
+    if (!into_prf) {
+      const Snapshot pre = snapshot(*f_);
+      EXPECT_FALSE(f_->request_switch_to_current_pose(rotation));
+      f_->cycle();
+      EXPECT_FALSE(f_->take_switch_event());  // nothing switched yet
+      const Snapshot cloned = snapshot(*f_);
+      EXPECT_EQ(cloned.slots.size(), pre.slots.size() + 1);
+      EXPECT_EQ(cloned.slots.front().line, kReferenceCloneLine);
+      EXPECT_LT((cloned.slots.front().pose.p_nav_m - pre.x.p_nav_body_m).norm(), 1e-12);
+      EXPECT_LT(attitude_difference(cloned.slots.front().pose.q_nav, pre.x.q_nav_body).norm(), 1e-12);
+      EXPECT_EQ(cloned.counters.clones_taken, pre.counters.clones_taken);  // not a camera clone
+    }
     const Snapshot before = snapshot(*f_);
-    const int ref_slot = into_prf ? *f_->prf_slot(1) : -1;
-    const SlotPose<double> ref = into_prf
-                                     ? before.slots[std::size_t(ref_slot)].pose
-                                     : SlotPose<double>{before.x.p_nav_body_m, before.x.q_nav_body};
+    const int ref_slot = into_prf ? *f_->prf_slot(1) : 0;
+    const SlotPose<double> ref = before.slots[std::size_t(ref_slot)].pose;
     const SwitchTransform<double> t = switch_transform<double>(ref, rotation);
-    EXPECT_FALSE(into_prf ? f_->request_switch_to_prf(1, rotation)
-                          : f_->request_switch_to_current_pose(rotation));
+    if (into_prf) EXPECT_FALSE(f_->request_switch_to_prf(1, rotation));
     EXPECT_FALSE(f_->take_switch_event());  // nothing happened yet
     f_->cycle();
     const Snapshot after = snapshot(*f_);
@@ -109,7 +120,7 @@ class Switch : public ::testing::Test {
     // Bookkeeping.
     EXPECT_EQ(after.frame_id, before.frame_id + 1);
     EXPECT_EQ(after.counters.switches, before.counters.switches + 1);
-    EXPECT_EQ(after.slots.size(), before.slots.size() - (into_prf ? 1 : 0));
+    EXPECT_EQ(after.slots.size(), before.slots.size() - 1);  // the reference left the state
     EXPECT_EQ(f_->prf_slot(1).has_value(), !into_prf);
     EXPECT_EQ(f_->reference_landmark(), into_prf ? std::optional<std::uint32_t>(1) : std::nullopt);
     const auto e = f_->take_switch_event();
@@ -136,7 +147,7 @@ class Switch : public ::testing::Test {
     EXPECT_EQ(after.x.accel_bias_mps2, before.x.accel_bias_mps2);
     int out = 0;
     for (int i = 0; i < int(before.slots.size()); ++i) {
-      if (into_prf && i == ref_slot) continue;
+      if (i == ref_slot) continue;
       const auto& a = after.slots[std::size_t(out++)];
       const auto& b = before.slots[std::size_t(i)];
       EXPECT_EQ(a.seq, b.seq);
@@ -275,17 +286,22 @@ TEST_F(Switch, GravityPseudoMeasurementUsesTheNewFrame) {
   // twin's (no switch), seen in the body frame (yaw-free): same tilt, same bias.
   LrInsOptions o = make_options(1, true);
   o.gravity_enabled = true;
-  o.gravity_every_cycles = 66;  // the first update falls into the switch cycle
+  o.gravity_every_cycles = 67;  // the first update falls into the switch cycle
   start(o, Motion::still(), 1.0);
   ASSERT_EQ(f_->counters().gravity_updates, 0u);
   ASSERT_EQ(f_->counters().predictions, 65u);
   auto twin = std::make_unique<UdFilter>(*f_);
   ASSERT_FALSE(f_->request_switch_to_current_pose(SwitchRotation::kYawOnly));
-  for (int k = 0; k < 4; ++k) {
-    const Sim::Tick tick = sim_->tick();
-    ++ticks_;
-    feed_tick(*f_, tick);
-    feed_tick(*twin, tick);
+  for (int c = 0; c < 2; ++c) {  // the reference clone's cycle, then the switch's
+    for (int k = 0; k < 4; ++k) {
+      const Sim::Tick tick = sim_->tick();
+      ++ticks_;
+      feed_tick(*f_, tick);
+      feed_tick(*twin, tick);
+    }
+    if (c == 1) break;
+    f_->cycle();
+    twin->cycle();
   }
   const Snapshot pre = snapshot(*twin);  // the prediction leaves the direct state as it is
   f_->cycle();

@@ -338,7 +338,8 @@ TEST_F(Rejections, ObservationOfCurrentReferenceLandmark) {
 
 TEST_F(Rejections, BarometerAfterSwitch) {
   ASSERT_FALSE(f_->request_switch_to_current_pose(SwitchRotation::kYawOnly));
-  f_->cycle();
+  f_->cycle();  // clones the reference pose
+  f_->cycle();  // switches into it
   ASSERT_EQ(f_->frame_id(), 1u);
   const BaroSample b = sim_->baro(0.05, false);
   expect_refused_at_cycle([&](UdFilter& f) { return f.add_baro(b); },
