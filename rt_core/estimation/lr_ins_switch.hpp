@@ -1,8 +1,9 @@
 // LrIns: the reference switch composed into the generalized prediction
 // (Paper 4 eqs. 19-20). The staged prediction (propagation, clones,
 // augmentation, marginalization) is multiplied from the left by the sparse
-// switch Jacobian; the switch target PRF has no row, so it is marginalized in
-// the same triangularization. Included by lr_ins.hpp only.
+// switch Jacobian; the switch target (a PRF, or the clone of the body pose a
+// switch into the current pose takes the cycle before) has no row, so it is
+// marginalized in the same triangularization. Included by lr_ins.hpp only.
 #pragma once
 
 namespace navbox::estimation {
@@ -25,14 +26,15 @@ void LrIns<S, Cov>::build_switch_rows(const SwitchTransform<double>& t,
                                       int switch_slot) {
   const auto& st = staged_;
   auto& pr = cov_.prediction();
-  const int m = st.new_size - (switch_slot >= 0 ? kSlotSize : 0);
+  const int m = st.new_size - kSlotSize;
   pr.reset(st.old_size, m, m, st.noise_count);
   pr.q.head(st.noise_count) = st.q.head(st.noise_count);
-  const int ref_p = switch_slot >= 0 ? slot_index(switch_slot) + kSlotPos : kPos;
-  const int ref_att = switch_slot >= 0 ? slot_index(switch_slot) + kSlotAtt : kAtt;
-  // A reference PRF held unchanged goes to the peak of the triangle before the
-  // triangularization: every pose re-expressed relative to it stays triangular.
-  if (switch_slot >= 0 && slot_index(switch_slot) >= st.computed_rows) {
+  const int ref_p = slot_index(switch_slot) + kSlotPos;
+  const int ref_att = slot_index(switch_slot) + kSlotAtt;
+  // A reference held unchanged (a PRF, the pose reference clone) goes to the
+  // peak of the triangle before the triangularization: every pose
+  // re-expressed relative to it stays triangular.
+  if (slot_index(switch_slot) >= st.computed_rows) {
     const int first = slot_index(switch_slot) - st.computed_rows;
     pr.peak_hint_count = kSlotSize;
     for (int a = 0; a < kSlotSize; ++a) pr.peak_hint[std::size_t(a)] = st.copy_from[std::size_t(first + a)];

@@ -111,7 +111,9 @@ class Switch : public ::testing::Test {
     const int ref_slot = into_prf ? *f_->prf_slot(1) : 0;
     const SlotPose<double> ref = before.slots[std::size_t(ref_slot)].pose;
     const SwitchTransform<double> t = switch_transform<double>(ref, rotation);
-    if (into_prf) EXPECT_FALSE(f_->request_switch_to_prf(1, rotation));
+    if (into_prf) {
+      EXPECT_FALSE(f_->request_switch_to_prf(1, rotation));
+    }
     EXPECT_FALSE(f_->take_switch_event());  // nothing happened yet
     f_->cycle();
     const Snapshot after = snapshot(*f_);
@@ -159,7 +161,12 @@ class Switch : public ::testing::Test {
     // Covariance: exactly the documented linearization applied to P.
     const Eigen::MatrixXd m = switch_matrix(before, ref_slot, t);
     const Eigen::MatrixXd expected = m * before.p * m.transpose();
-    EXPECT_LT(covariance_error(after.p, expected, 1e-12), 1e-8);
+    // Into the pose the reference is an exact copy of the body pose, so the
+    // body pose after the switch is a difference of equal numbers: zero up
+    // to the rounding of the covariance (~1e-16 of its largest variance), not
+    // the exact zero of a dedicated row; the floor covers that.
+    const double floor = into_prf ? 1e-12 : 1e-7;
+    EXPECT_LT(covariance_error(after.p, expected, floor), 1e-8);
     before_ = before;
     after_ = after;
     return t;
