@@ -4,12 +4,6 @@
 
 namespace navbox::estimation {
 
-/// Decides which slots survive this prediction and how many due triggers get
-/// a clone. Rules (in this order): clones no source holds are marginalized;
-/// a PRF augmentation with both PRF slots taken drops the older PRF (never
-/// the switch target); if clone capacity is still short, the oldest clones
-/// that are no source's keyframe are evicted; triggers beyond that are
-/// refused (kCloneCapacityFull).
 /// The slot a ready switch goes into: the PRF, or the pose reference clone.
 template <typename S, typename Cov>
 bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
@@ -19,8 +13,15 @@ bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
          s.seq == switch_->reference_seq;
 }
 
-/// pose_clone: this prediction also takes the clone a switch into the
-/// current pose goes into next cycle; it has a slot before any trigger.
+/// Decides which slots survive this prediction and how many due triggers get
+/// a clone. Rules (in this order): clones no source holds are marginalized;
+/// a PRF augmentation with both PRF slots taken drops the older PRF (never
+/// the switch target); if clone capacity is still short, the oldest clones
+/// that are no source's keyframe are evicted; triggers beyond that are
+/// refused (kCloneCapacityFull). pose_clone: this prediction also takes the
+/// clone a switch into the current pose goes into next cycle; it gets a slot
+/// before any trigger, and is refused (with the switch) only if every clone
+/// is a keyframe.
 template <typename S, typename Cov>
 void LrIns<S, Cov>::plan_slots(int triggers_due, bool& pose_clone,
                                std::array<bool, kMaxSlots>& keep, int& accepted_triggers) {

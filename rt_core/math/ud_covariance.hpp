@@ -284,7 +284,7 @@ class UdCovariance {
   /// a d2 / d2' for x_{i+1}; the tails stay, and every row above mixes its two
   /// columns as (c_i, c_{i+1}) -> (c_{i+1} - a c_i, (d1 / d2') c_i + b c_{i+1}).
   /// The moved row's tail is untouched by the swaps, so all parameters come
-  /// first, then each row applies its chain of column mixes in one sweep.
+  /// first, then the column mixes of all rows, one column after the other.
   void move_to_peak(int p) {
     const int n = n_, o = offset();
     if (p < 0 || p >= n - 1) return;
