@@ -198,8 +198,7 @@ class LrIns {
     bool into_prf = false;
     std::uint32_t landmark = 0;
     SwitchRotation rotation = SwitchRotation::kYawOnly;
-    bool reference_cloned = false;  ///< into the pose: its clone is in a slot
-    std::uint64_t reference_seq = 0;
+    bool reference_cloned = false;  ///< into the pose: its clone (the last taken) is in a slot
     [[nodiscard]] bool ready() const { return into_prf || reference_cloned; }
     [[nodiscard]] bool wants_pose_clone() const { return !into_prf && !reference_cloned; }
   };

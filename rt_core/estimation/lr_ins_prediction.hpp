@@ -10,7 +10,7 @@ bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
   if (!switch_ || !switch_->ready()) return false;
   if (switch_->into_prf) return s.kind == SlotKind::kPrf && s.landmark == switch_->landmark;
   return s.kind == SlotKind::kClone && s.line == kReferenceCloneLine &&
-         s.seq == switch_->reference_seq;
+         s.seq == reference_clones_;
 }
 
 /// Decides which slots survive this prediction and how many due triggers get
@@ -253,10 +253,7 @@ void LrIns<S, Cov>::cycle() {
   counters_.clones_taken += std::uint64_t(taps - (pose_clone ? 1 : 0));
   if (augmentation_) ++counters_.prfs_augmented;
   augmentation_.reset();
-  if (pose_clone) {  // the switch into it is ready for the next cycle
-    switch_->reference_cloned = true;
-    switch_->reference_seq = reference_clones_;
-  }
+  if (pose_clone) switch_->reference_cloned = true;  // the switch is ready for the next cycle
   if (switch_slot >= 0) {
     for (int i = switch_slot; i + 1 < count; ++i) next[std::size_t(i)] = next[std::size_t(i + 1)];
     --count;

@@ -4,8 +4,8 @@
 // independent partial sums: a plain loop is one serial chain of dependent
 // adds, because GCC keeps the floating-point order.
 //
-// axpy_dot fuses the two sweeps that one-pass MGS makes over a row for two
-// consecutive pivots: the subtraction of pivot j and the dot product with
+// axpy_dot_rows fuses the two sweeps that one-pass MGS makes over a row for
+// two consecutive pivots: the subtraction of pivot j and the dot product with
 // the weighted next pivot j-1, so every row is read once per pivot.
 #pragma once
 
@@ -30,38 +30,10 @@ void axpy(S* y, S u, const S* v, int begin, int end) {
   Map(y + begin, end - begin) -= u * ConstMap(v + begin, end - begin);
 }
 
-/// y[k] -= u v[k], then sum_k y[k] wv[k], in one sweep over [begin, end).
-/// The caller guarantees v and wv are zero wherever only the other applies.
-template <typename S>
-S axpy_dot(S* y, S u, const S* v, const S* wv, int begin, int end) {
-  namespace ei = Eigen::internal;
-  using P = typename ei::packet_traits<S>::type;
-  constexpr int kLanes = ei::packet_traits<S>::size;
-  int k = begin;
-  S tail = S(0);
-  if constexpr (kLanes > 1) {
-    const P pu = ei::pset1<P>(u);
-    P acc0 = ei::pset1<P>(S(0)), acc1 = acc0;
-    for (; k + 2 * kLanes <= end; k += 2 * kLanes) {
-      const P y0 = ei::psub(ei::ploadu<P>(y + k), ei::pmul(pu, ei::ploadu<P>(v + k)));
-      const P y1 = ei::psub(ei::ploadu<P>(y + k + kLanes),
-                            ei::pmul(pu, ei::ploadu<P>(v + k + kLanes)));
-      ei::pstoreu(y + k, y0);
-      ei::pstoreu(y + k + kLanes, y1);
-      acc0 = ei::padd(acc0, ei::pmul(y0, ei::ploadu<P>(wv + k)));
-      acc1 = ei::padd(acc1, ei::pmul(y1, ei::ploadu<P>(wv + k + kLanes)));
-    }
-    tail = ei::predux(ei::padd(acc0, acc1));
-  }
-  for (; k < end; ++k) {
-    y[k] -= u * v[k];
-    tail += y[k] * wv[k];
-  }
-  return tail;
-}
-
-/// axpy_dot on kRows rows at once against the same v and wv: the loads of v
-/// and wv are shared and the rows' sums are independent chains.
+/// For each of kRows rows: y[k] -= u v[k], then dot = sum_k y[k] wv[k], in one
+/// sweep over [begin, end). The rows share the loads of v and wv and their
+/// sums are independent chains. The caller guarantees v and wv are zero
+/// wherever only the other applies.
 template <typename S, int kRows>
 void axpy_dot_rows(S* const* y, const S* u, const S* v, const S* wv, int begin, int end,
                    S* dots) {

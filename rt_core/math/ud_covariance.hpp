@@ -405,8 +405,9 @@ class UdCovariance {
         gs::axpy_dot_rows<S, kGroup>(rows, coef_.data() + i, vj, wy, begin, end, coef_.data() + i);
       }
       for (; i < j - 1; ++i) {
+        S* row = y_.row(i).data();
         if (coef_(i) != S(0)) widen(i, vlo, vhi);
-        coef_(i) = gs::axpy_dot(y_.row(i).data(), coef_(i), vj, wy, begin, end);
+        gs::axpy_dot_rows<S, 1>(&row, coef_.data() + i, vj, wy, begin, end, coef_.data() + i);
       }
       --j;
     }

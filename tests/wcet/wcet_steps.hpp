@@ -43,15 +43,14 @@ struct ExpectedEffect {
   int states = estimation::kStateCapacity;
 };
 
-enum class SwitchRequest { kNone, kIntoPrf, kIntoCurrentPose };
-
 /// Inputs fed inside the timed section, in this order, then cycle().
 struct StepInputs {
   std::vector<estimation::ImuSample> imu;
   std::optional<estimation::TriggerEvent> trigger;
   std::vector<estimation::DeltaPose> delta_poses;
-  SwitchRequest switch_request = SwitchRequest::kNone;
-  std::uint32_t switch_landmark = 0;
+  /// Landmark of a full-rotation switch into its PRF, requested in the timed
+  /// section (a switch into the pose is requested a cycle before: untimed).
+  std::optional<std::uint32_t> switch_to_prf;
   bool cycle = true;
 };
 
@@ -77,17 +76,9 @@ class FilterStep final : public Step {
     for (const auto& s : inputs_.imu) refused_ += f.add_imu(s).has_value();
     if (inputs_.trigger) refused_ += f.add_trigger(*inputs_.trigger).has_value();
     for (const auto& d : inputs_.delta_poses) refused_ += f.add_delta_pose(d).has_value();
-    switch (inputs_.switch_request) {
-      case SwitchRequest::kNone:
-        break;
-      case SwitchRequest::kIntoPrf:
-        refused_ +=
-            f.request_switch_to_prf(inputs_.switch_landmark, estimation::SwitchRotation::kFull)
-                .has_value();
-        break;
-      case SwitchRequest::kIntoCurrentPose:
-        refused_ += f.request_switch_to_current_pose(estimation::SwitchRotation::kFull).has_value();
-        break;
+    if (inputs_.switch_to_prf) {
+      refused_ += f.request_switch_to_prf(*inputs_.switch_to_prf, estimation::SwitchRotation::kFull)
+                      .has_value();
     }
     if (inputs_.cycle) f.cycle();
   }
@@ -298,8 +289,7 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     State st = prfs_at_peak.copy();
     rig.feed_imu(*st.filter, k);
     StepInputs in;
-    in.switch_request = SwitchRequest::kIntoPrf;
-    in.switch_landmark = 1;
+    in.switch_to_prf = 1;
     ExpectedEffect e;
     e.counters.predictions = 1;
     e.counters.switches = 1;

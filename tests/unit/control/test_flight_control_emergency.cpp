@@ -33,6 +33,13 @@ struct EmergencyRun {
 constexpr AttitudeThrustCommand kAutopilotFailsafe{0.0, 0.0, 0.0, 0.45};
 constexpr double kLinkDown_s = 0.3;
 
+/// Armed, taken off and flown for hover_s: the state a failure hits.
+[[nodiscard]] ::testing::AssertionResult airborne(Rig& rig, double hover_s) {
+  ::testing::AssertionResult took_off = arm_and_take_off(rig);
+  if (took_off) rig.run_for(hover_s);
+  return took_off;
+}
+
 EmergencyRun fly_into(Fault fault, Rig& rig) {
   EmergencyRun run;
   run.true_hover_fraction = rig.world.plant.true_hover_fraction();
@@ -114,8 +121,7 @@ void expect_emergency_landing(const EmergencyRun& run, FusionFailure expected, c
 
 TEST(FlightControlEmergency, NonFiniteEstimateAirborneLandsLevelOnRawAltitude) {
   Rig rig(payload_plant(), Eigen::Vector3d::Zero(), 0.0, 11);
-  ASSERT_TRUE(arm_and_take_off(rig));
-  rig.run_for(3.0);
+  ASSERT_TRUE(airborne(rig, 3.0));
   const EmergencyRun run = fly_into(Fault::kNotFiniteEstimate, rig);
   expect_emergency_landing(run, FusionFailure::kNotFinite, "not_finite");
   EXPECT_LE(run.detection_latency_s, kPeriod_s);            // the cycle that sees it
@@ -124,8 +130,7 @@ TEST(FlightControlEmergency, NonFiniteEstimateAirborneLandsLevelOnRawAltitude) {
 
 TEST(FlightControlEmergency, FrozenFilterCycleAirborneLandsLevelOnRawAltitude) {
   Rig rig(payload_plant(), Eigen::Vector3d::Zero(), 0.0, 12);
-  ASSERT_TRUE(arm_and_take_off(rig));
-  rig.run_for(3.0);
+  ASSERT_TRUE(airborne(rig, 3.0));
   const EmergencyRun run = fly_into(Fault::kFrozenFilterCycle, rig);
   expect_emergency_landing(run, FusionFailure::kFusionSilent, "frozen_filter");
   EXPECT_GT(run.detection_latency_s, 0.15);  // the silence threshold, not earlier
@@ -133,8 +138,7 @@ TEST(FlightControlEmergency, FrozenFilterCycleAirborneLandsLevelOnRawAltitude) {
 
 TEST(FlightControlEmergency, AutopilotLinkLostWhileFlyingEmergencyLands) {
   Rig rig(payload_plant(), Eigen::Vector3d::Zero(), 0.0, 13);
-  ASSERT_TRUE(arm_and_take_off(rig));
-  rig.run_for(3.0);
+  ASSERT_TRUE(airborne(rig, 3.0));
   const EmergencyRun run = fly_into(Fault::kAutopilotLink, rig);
   expect_emergency_landing(run, FusionFailure::kAutopilotLost, "autopilot_link");
   EXPECT_LE(run.detection_latency_s, kPeriod_s);
@@ -172,14 +176,12 @@ TEST(FlightControlEmergency, LastFailureNamesTheFailureOfTheCurrentEmergency) {
   // landing on a lost autopilot link, the second on a non-finite estimate.
   // (Fails while FlightControl::supervise() keeps the first failure forever.)
   Rig rig(payload_plant(), Eigen::Vector3d::Zero(), 0.0, 14);
-  ASSERT_TRUE(arm_and_take_off(rig));
-  rig.run_for(2.0);
+  ASSERT_TRUE(airborne(rig, 2.0));
   const EmergencyRun first = fly_into(Fault::kAutopilotLink, rig);
   ASSERT_EQ(first.final_state, FlightState::kPoweredOff);
   ASSERT_EQ(rig.fc.last_failure(), std::optional(FusionFailure::kAutopilotLost));
   // Re-armed after the (healthy) fusion re-initialized on the ground.
-  ASSERT_TRUE(arm_and_take_off(rig));
-  rig.run_for(2.0);
+  ASSERT_TRUE(airborne(rig, 2.0));
   const EmergencyRun second = fly_into(Fault::kNotFiniteEstimate, rig);
   EXPECT_EQ(second.final_state, FlightState::kPoweredOff);
   const Transition& t =
@@ -189,9 +191,6 @@ TEST(FlightControlEmergency, LastFailureNamesTheFailureOfTheCurrentEmergency) {
   EXPECT_EQ(rig.fc.last_failure(), std::optional(FusionFailure::kNotFinite))
       << "last_failure() still names the first flight's failure";
 }
-
-// ---------------------------------------------------------------------------
-// Integrators (Paper 3 "Low level state machine": only with the loop closed).
 
 }  // namespace
 }  // namespace navbox::control
