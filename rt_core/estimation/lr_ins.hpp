@@ -64,6 +64,13 @@ struct LrInsOptions {
   /// only valid while the acceleration is dominated by gravity (Paper 3 §4.4).
   double gravity_max_accel_mps2 = 1.0;
   double gravity_mps2 = 9.81;
+  /// First-estimate Jacobians (FEJ, Li & Mourikis): the main state's transition
+  /// is linearized at its propagated (prior) position and velocity, and the
+  /// slots' attitude Jacobians at the positions they were created with, so a
+  /// rotation of the whole state about gravity stays unobservable, as it is.
+  /// Off: every Jacobian at the current estimate (the plain EKF of the thesis),
+  /// which gains spurious yaw information from its own corrections.
+  bool first_estimate_jacobians = true;
 };
 
 struct InitialSigmas {
@@ -87,6 +94,9 @@ struct Slot {
   std::int64_t t_ns = 0;
   std::uint32_t landmark = 0;  ///< for PRFs
   SlotPose<double> pose;
+  /// Position the slot was created with (its first estimate): where its
+  /// attitude Jacobians are linearized when first_estimate_jacobians is set.
+  math::Vec3<double> p_first_nav_m = math::Vec3<double>::Zero();
 };
 
 /// A reference switch that happened, so that users (controller, simulation)
@@ -156,6 +166,10 @@ class LrIns {
 
   // Read-out.
   [[nodiscard]] const DirectState<double>& state() const { return x_; }
+  /// Main position and velocity before the corrections since the last
+  /// prediction (the prior): the next transition's linearization point with FEJ.
+  [[nodiscard]] math::Vec3<double> prior_p_nav_m() const { return x_.p_nav_body_m - dp_since_prediction_m_; }
+  [[nodiscard]] math::Vec3<double> prior_v_nav_mps() const { return x_.v_nav_body_mps - dv_since_prediction_mps_; }
   [[nodiscard]] const Cov& covariance() const { return cov_; }
   [[nodiscard]] int slot_count() const { return slot_count_; }
   [[nodiscard]] const Slot<double>& slot(int i) const { return slots_[std::size_t(i)]; }
@@ -242,6 +256,10 @@ class LrIns {
   void gravity_update();
   math::UpdateResult update(int rows, const Vec6<S>& residual, const Mat6<S>& r, double gate);
   void apply_correction();
+  [[nodiscard]] math::Vec3<double> linearization_baseline(const Slot<double>& a, const Slot<double>& b) const;
+  void linearize_at_prior(typename Cov::Prediction& pr, int taps,
+                          const std::array<TriggerEvent, kMaxClonesPerCycle>& tap_trigger,
+                          std::int64_t t_start_ns);
   void clear_h(int rows);
 
   LrInsOptions options_;
@@ -273,6 +291,10 @@ class LrIns {
   int cycles_since_gravity_ = 0;
   math::Vec3<double> f_nav_sum_ = math::Vec3<double>::Zero();
   double f_time_sum_s_ = 0.0;
+  /// Corrections of the main position and velocity since the last prediction:
+  /// posterior minus prior at the start of the next interval (FEJ).
+  math::Vec3<double> dp_since_prediction_m_ = math::Vec3<double>::Zero();
+  math::Vec3<double> dv_since_prediction_mps_ = math::Vec3<double>::Zero();
 
   RejectionCounters rejections_;
   LrInsCounters counters_;

@@ -37,6 +37,8 @@ bool LrIns<S, Cov>::initialize(const DirectState<double>& x0, std::int64_t t_ns,
   cycles_since_gravity_ = 0;
   f_nav_sum_.setZero();
   f_time_sum_s_ = 0.0;
+  dp_since_prediction_m_.setZero();
+  dv_since_prediction_mps_.setZero();
   initialized_ = true;
   return true;
 }

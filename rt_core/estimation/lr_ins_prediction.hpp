@@ -133,6 +133,28 @@ int LrIns<S, Cov>::replay_imu_steps(int accepted_triggers, bool pose_clone,
   return taps;
 }
 
+/// FEJ: Phi of the interval linearized at the main state's prior instead of
+/// its posterior. Only Phi_p,att and Phi_v,att depend on p and v (through the
+/// velocity and position increments), so the whole interval's change is
+/// -[dp + tau dv]x and -[dv]x for the rows of a pose at tau after the start,
+/// dp, dv = posterior minus prior at the start. With it Phi maps the yaw
+/// direction [ez x p; ez x v; ez] at the prior onto the one at the end.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::linearize_at_prior(typename Cov::Prediction& pr, int taps,
+                                       const std::array<TriggerEvent, kMaxClonesPerCycle>& tap_trigger,
+                                       std::int64_t t_start_ns) {
+  const auto position_rows = [&](int row, std::int64_t t_ns) {
+    const double tau = double(t_ns - t_start_ns) * 1e-9;
+    const math::Mat3<S> e = math::skew<double>(dp_since_prediction_m_ + tau * dv_since_prediction_mps_).template cast<S>();
+    pr.phi.template block<3, 3>(row, kAtt) -= e;
+  };
+  position_rows(kPos, t_imu_ns_);
+  pr.phi.template block<3, 3>(kVel, kAtt) -= math::skew<double>(dv_since_prediction_mps_).template cast<S>();
+  for (int j = 0; j < taps; ++j) {
+    position_rows(kMainSize + kSlotSize * (taps - 1 - j) + kSlotPos, tap_trigger[std::size_t(j)].t_ns);
+  }
+}
+
 template <typename S, typename Cov>
 void LrIns<S, Cov>::cycle() {
   if (!initialized_) return;
@@ -146,6 +168,7 @@ void LrIns<S, Cov>::cycle() {
   std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
   std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
   interval_.reset();
+  const std::int64_t t_start_ns = imu_steps_.empty() ? t_imu_ns_ : imu_steps_.at(0).t0_ns;
   const int taps = replay_imu_steps(accepted, pose_clone, tap_pose, tap_trigger);
   const int aug = augmentation_ ? 1 : 0;
   int survivors = 0;
@@ -180,6 +203,9 @@ void LrIns<S, Cov>::cycle() {
     }
   }
   pr.q.head(joint) = joint_d_.head(joint);
+  if (options_.first_estimate_jacobians) linearize_at_prior(pr, taps, tap_trigger, t_start_ns);
+  dp_since_prediction_m_.setZero();
+  dv_since_prediction_mps_.setZero();
   Slot<double> aug_slot;
   if (augmentation_) {
     const Slot<double>& z = slots_[std::size_t(augmentation_->clone_slot)];
@@ -200,6 +226,7 @@ void LrIns<S, Cov>::cycle() {
     aug_slot.t_ns = z.t_ns;
     aug_slot.landmark = obs.landmark;
     aug_slot.pose = a.prf;
+    aug_slot.p_first_nav_m = z.p_first_nav_m + (a.prf.p_nav_m - z.pose.p_nav_m);  // + the lever arm
   }
   int row = computed;
   for (int i = 0; i < slot_count_; ++i) {
@@ -218,6 +245,7 @@ void LrIns<S, Cov>::cycle() {
     s.seq = tap_trigger[std::size_t(j)].seq;
     s.t_ns = tap_trigger[std::size_t(j)].t_ns;
     s.pose = tap_pose[std::size_t(j)];
+    s.p_first_nav_m = s.pose.p_nav_m;
   }
   if (augmentation_) next[std::size_t(count++)] = aug_slot;
   for (int i = 0; i < slot_count_; ++i) {

@@ -78,6 +78,7 @@ void LrIns<S, Cov>::apply_switch_to_direct_states(const SwitchTransform<double>&
     auto& pose = slots_[std::size_t(i)].pose;
     pose.p_nav_m = t.position(pose.p_nav_m);
     pose.q_nav = t.orientation(pose.q_nav);
+    slots_[std::size_t(i)].p_first_nav_m = t.position(slots_[std::size_t(i)].p_first_nav_m);
   }
   g_nav_ = t.vector(g_nav_);
   f_nav_sum_ = t.vector(f_nav_sum_);  // gravity pseudo-measurement data of the old frame

@@ -16,6 +16,8 @@ void LrIns<S, Cov>::apply_correction() {
   const Eigen::Matrix<double, kStateCapacity, 1> delta = delta_.template cast<double>();
   x_.p_nav_body_m += delta.template segment<3>(kPos);
   x_.v_nav_body_mps += delta.template segment<3>(kVel);
+  dp_since_prediction_m_ += delta.template segment<3>(kPos);
+  dv_since_prediction_mps_ += delta.template segment<3>(kVel);
   const math::Vec3<double> datt = delta.template segment<3>(kAtt);
   x_.q_nav_body = (math::quat_from_rotation_vector<double>(datt) * x_.q_nav_body).normalized();
   x_.accel_bias_mps2 += delta.template segment<3>(kAccBias);
@@ -27,6 +29,13 @@ void LrIns<S, Cov>::apply_correction() {
     const math::Vec3<double> d = delta.template segment<3>(b + kSlotAtt);
     pose.q_nav = (math::quat_from_rotation_vector<double>(d) * pose.q_nav).normalized();
   }
+}
+
+/// p_b - p_a at the linearization point of the slots' attitude Jacobians.
+template <typename S, typename Cov>
+math::Vec3<double> LrIns<S, Cov>::linearization_baseline(const Slot<double>& a, const Slot<double>& b) const {
+  if (options_.first_estimate_jacobians) return b.p_first_nav_m - a.p_first_nav_m;
+  return b.pose.p_nav_m - a.pose.p_nav_m;
 }
 
 template <typename S, typename Cov>
@@ -67,9 +76,10 @@ auto LrIns<S, Cov>::process_delta_pose(const DeltaPose& m) -> Outcome {
   h.last_end_ns = std::max(h.last_end_ns, slots_[std::size_t(*c2)].t_ns);
   h.keyframe_count = m.keyframe_count;
   h.keyframes = m.keyframes;
-  const TwoSlotModel<double> model =
-      delta_pose_model<double>(slots_[std::size_t(*c1)].pose, slots_[std::size_t(*c2)].pose,
-                          extrinsics_, m.p_c1_c2, m.q_c1_c2);
+  const Slot<double>& s1 = slots_[std::size_t(*c1)];
+  const Slot<double>& s2 = slots_[std::size_t(*c2)];
+  const TwoSlotModel<double> model = delta_pose_model<double>(
+      s1.pose, s2.pose, extrinsics_, m.p_c1_c2, m.q_c1_c2, linearization_baseline(s1, s2));
   clear_h(6);
   h_.template block<6, 6>(0, slot_index(*c1)) = model.h_first.template cast<S>();
   h_.template block<6, 6>(0, slot_index(*c2)) += model.h_second.template cast<S>();
@@ -99,9 +109,10 @@ auto LrIns<S, Cov>::process_prf(const PrfObservation& m) -> Outcome {
     augmentation_ = PendingAugmentation{m, *cz};
     return Outcome::kApplied;
   }
-  const TwoSlotModel<double> model =
-      prf_pose_model<double>(slots_[std::size_t(*cz)].pose, slots_[std::size_t(*prf)].pose, extrinsics_,
-                        m.p_cam_prf, m.q_cam_prf);
+  const Slot<double>& sz = slots_[std::size_t(*cz)];
+  const Slot<double>& sp = slots_[std::size_t(*prf)];
+  const TwoSlotModel<double> model = prf_pose_model<double>(
+      sz.pose, sp.pose, extrinsics_, m.p_cam_prf, m.q_cam_prf, linearization_baseline(sz, sp));
   clear_h(6);
   h_.template block<6, 6>(0, slot_index(*cz)) = model.h_first.template cast<S>();
   h_.template block<6, 6>(0, slot_index(*prf)) = model.h_second.template cast<S>();

@@ -38,11 +38,14 @@ struct TwoSlotModel {
 };
 
 /// Delta pose of camera C2 in camera C1 (eq. 47) and its Jacobians (eq. 49,
-/// in this file's error convention).
+/// in this file's error convention). The attitude Jacobian of the first slot
+/// is linearized at `baseline_nav_m` = p2 - p1: the current estimates, or the
+/// slots' first estimates (FEJ), which keep a rotation of the whole state about
+/// gravity in the Jacobian's null space as the propagation had it.
 template <typename S>
 TwoSlotModel<S> delta_pose_model(const SlotPose<S>& b1, const SlotPose<S>& b2,
                                  const Extrinsics<S>& ext, const math::Vec3<S>& p_c1_c2,
-                                 const math::Quat<S>& q_c1_c2) {
+                                 const math::Quat<S>& q_c1_c2, const math::Vec3<S>& baseline_nav_m) {
   const math::Mat3<S> c1 = b1.q_nav.toRotationMatrix();
   const math::Mat3<S> c2 = b2.q_nav.toRotationMatrix();
   const math::Mat3<S> r = ext.c_body_cam.transpose() * c1.transpose();  // N -> C1
@@ -56,7 +59,7 @@ TwoSlotModel<S> delta_pose_model(const SlotPose<S>& b1, const SlotPose<S>& b2,
   m.h_first.setZero();
   m.h_second.setZero();
   m.h_first.template block<3, 3>(0, 0) = -r;
-  m.h_first.template block<3, 3>(0, 3) = r * math::skew<S>(b2.p_nav_m - b1.p_nav_m + lever2);
+  m.h_first.template block<3, 3>(0, 3) = r * math::skew<S>(baseline_nav_m + lever2);
   m.h_first.template block<3, 3>(3, 3) = -r;
   m.h_second.template block<3, 3>(0, 0) = r;
   m.h_second.template block<3, 3>(0, 3) = -r * math::skew<S>(lever2);
@@ -64,12 +67,20 @@ TwoSlotModel<S> delta_pose_model(const SlotPose<S>& b1, const SlotPose<S>& b2,
   return m;
 }
 
+template <typename S>
+TwoSlotModel<S> delta_pose_model(const SlotPose<S>& b1, const SlotPose<S>& b2,
+                                 const Extrinsics<S>& ext, const math::Vec3<S>& p_c1_c2,
+                                 const math::Quat<S>& q_c1_c2) {
+  return delta_pose_model<S>(b1, b2, ext, p_c1_c2, q_c1_c2, b2.p_nav_m - b1.p_nav_m);
+}
+
 /// PRF pose observed from clone b (eq. 18): landmark position and orientation
-/// in the camera frame.
+/// in the camera frame. `baseline_nav_m` = p_prf - p_b linearizes the clone's
+/// attitude Jacobian, as in delta_pose_model.
 template <typename S>
 TwoSlotModel<S> prf_pose_model(const SlotPose<S>& b, const SlotPose<S>& prf,
                                const Extrinsics<S>& ext, const math::Vec3<S>& p_cam_prf,
-                               const math::Quat<S>& q_cam_prf) {
+                               const math::Quat<S>& q_cam_prf, const math::Vec3<S>& baseline_nav_m) {
   const math::Mat3<S> cb = b.q_nav.toRotationMatrix();
   const math::Mat3<S> r = ext.c_body_cam.transpose() * cb.transpose();  // N -> C
   const math::Quat<S> q_cb(ext.c_body_cam);
@@ -82,11 +93,18 @@ TwoSlotModel<S> prf_pose_model(const SlotPose<S>& b, const SlotPose<S>& prf,
   m.h_first.setZero();
   m.h_second.setZero();
   m.h_first.template block<3, 3>(0, 0) = -r;
-  m.h_first.template block<3, 3>(0, 3) = r * math::skew<S>(prf.p_nav_m - b.p_nav_m);
+  m.h_first.template block<3, 3>(0, 3) = r * math::skew<S>(baseline_nav_m);
   m.h_first.template block<3, 3>(3, 3) = -r;
   m.h_second.template block<3, 3>(0, 0) = r;
   m.h_second.template block<3, 3>(3, 3) = r;
   return m;
+}
+
+template <typename S>
+TwoSlotModel<S> prf_pose_model(const SlotPose<S>& b, const SlotPose<S>& prf,
+                               const Extrinsics<S>& ext, const math::Vec3<S>& p_cam_prf,
+                               const math::Quat<S>& q_cam_prf) {
+  return prf_pose_model<S>(b, prf, ext, p_cam_prf, q_cam_prf, prf.p_nav_m - b.p_nav_m);
 }
 
 /// PRF augmentation (eqs. 16-17): the new slot is A [dp_b, dsigma_b] + T n,

@@ -9,7 +9,7 @@ namespace navbox::sim {
 
 int command_flight(int argc, char** argv) {
   const CliArgs args(argc, argv, 2, {"f", "delay", "seed", "duration", "filter-hz", "json", "plot"},
-                     {"no-gravity"});
+                     {"no-gravity", "no-fej"});
   FlightConfig c;
   c.f_hz = args.number("f", c.f_hz);
   c.delay_s = args.number("delay", c.delay_s);
@@ -17,6 +17,7 @@ int command_flight(int argc, char** argv) {
   c.duration_s = args.number("duration", c.duration_s);
   c.filter_hz = args.number("filter-hz", c.filter_hz);
   c.gravity = !args.has("no-gravity");
+  c.first_estimate_jacobians = !args.has("no-fej");
   c.record = args.has("plot");
   if (!(c.f_hz > 0.0 && c.f_hz < 100.0)) throw std::invalid_argument("--f must be in (0, 100) Hz");
   if (!(c.delay_s >= 0.0 && c.delay_s < 0.4)) {

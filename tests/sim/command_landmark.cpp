@@ -15,6 +15,7 @@ LandmarkConfig parse_landmark(const CliArgs& args) {
   c.hours = args.number("hours", c.hours);
   c.seed = static_cast<std::uint64_t>(args.number("seed", 1));
   c.gravity = !args.has("no-gravity");
+  c.first_estimate_jacobians = !args.has("no-fej");
   if (!(c.hours > 0.0 && c.hours <= 240.0)) throw std::invalid_argument("--hours must be in (0, 240]");
   c.zoom_start_h = c.hours / 2.0;
   c.progress_every_s = c.hours >= 2.0 ? 3600 : 600;
@@ -30,7 +31,7 @@ void save_json(JsonWriter& json, const CliArgs& args) {
 }  // namespace
 
 int command_lr24h(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "json", "plot"}, {"no-gravity"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "json", "plot"}, {"no-gravity", "no-fej"});
   LandmarkConfig c = parse_landmark(args);
   c.record = args.has("plot");
   std::fprintf(stderr, "flying %.1f h among four landmarks with reference switching...\n", c.hours);
@@ -44,7 +45,7 @@ int command_lr24h(int argc, char** argv) {
 }
 
 int command_precision(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "json"}, {"no-gravity"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "json"}, {"no-gravity", "no-fej"});
   const LandmarkConfig base = parse_landmark(args);
   const FilterVariant variants[4] = {FilterVariant::kUdFloat, FilterVariant::kUdDouble,
                                      FilterVariant::kNaiveFloat, FilterVariant::kNaiveDouble};

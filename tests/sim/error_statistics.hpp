@@ -18,6 +18,7 @@ class BlockStatistics {
       sum_sq_[std::size_t(i)] += error(i) * error(i);
       const double sigma = std::sqrt(std::max(0.0, covariance(i, i)));
       inside_ += std::abs(error(i)) <= 3.0 * sigma ? 1 : 0;
+      if (sigma > 0.0) axis_nees_sum_[std::size_t(i)] += (error(i) / sigma) * (error(i) / sigma);
     }
     Eigen::LDLT<Eigen::Matrix3d> ldlt(covariance);
     if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0.0) {
@@ -38,9 +39,17 @@ class BlockStatistics {
   [[nodiscard]] double within_3sigma() const { return count_ ? double(inside_) / double(3 * count_) : 0.0; }
   [[nodiscard]] double nees_mean() const { return nees_count_ ? nees_sum_ / double(nees_count_) : 0.0; }
   [[nodiscard]] long long count() const { return count_; }
+  /// Mean of error_i^2 / sigma_i^2 per axis (1 for an ideal filter): shows
+  /// which axis a block's NEES comes from (yaw, for attitude).
+  [[nodiscard]] std::array<double, 3> axis_nees() const {
+    std::array<double, 3> r{};
+    for (std::size_t i = 0; i < 3; ++i) r[i] = count_ ? axis_nees_sum_[i] / double(count_) : 0.0;
+    return r;
+  }
 
  private:
   std::array<double, 3> sum_sq_{};
+  std::array<double, 3> axis_nees_sum_{};
   double norm_sq_sum_ = 0.0;
   long long inside_ = 0;
   double nees_sum_ = 0.0;

@@ -53,7 +53,8 @@ void write_flight_json(JsonWriter& json, const FlightConfig& config, const Fligh
       .value("seed", static_cast<unsigned long long>(config.seed))
       .value("duration_s", config.duration_s)
       .value("filter_hz", config.filter_hz)
-      .value("gravity_pseudo_measurement", config.gravity);
+      .value("gravity_pseudo_measurement", config.gravity)
+      .value("first_estimate_jacobians", config.first_estimate_jacobians);
   json.begin_object("rmse");
   write_block(json, "position_m", s.position, true);
   write_block(json, "velocity_mps", s.velocity, true);
@@ -69,6 +70,11 @@ void write_flight_json(JsonWriter& json, const FlightConfig& config, const Fligh
       .value("position", s.position.nees_mean())
       .value("velocity", s.velocity.nees_mean())
       .value("attitude", s.attitude.nees_mean())
+      .end_object();
+  json.begin_object("nees_per_axis")
+      .array("position", to_vector(s.position.axis_nees()))
+      .array("velocity", to_vector(s.velocity.axis_nees()))
+      .array("attitude", to_vector(s.attitude.axis_nees()))
       .end_object();
   json.value("max_slots", r.max_slots).value("samples", s.position.count()).value("wall_s", r.wall_s);
   json.value("filter_heap_allocations", static_cast<unsigned long long>(r.filter_allocations));

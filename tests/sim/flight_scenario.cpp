@@ -65,6 +65,7 @@ FlightResult run_flight(const FlightConfig& config) {
   options.odometry[0].line = trigger_options.line;
   options.odometry[0].max_delay_s = config.delay_s + 1.0 / config.f_hz + 0.05;
   options.gravity_enabled = config.gravity;
+  options.first_estimate_jacobians = config.first_estimate_jacobians;
   auto filter = std::make_unique<estimation::LrIns<double>>(options);
   estimation::InitialSigmas sigma;
   sigma.pos_m = 1e-3;

@@ -20,6 +20,7 @@ struct FlightConfig {
   double imu_hz = 1000.0;
   double duration_s = 300.0;
   bool gravity = true;
+  bool first_estimate_jacobians = true;  ///< LrInsOptions::first_estimate_jacobians
   bool noise_bumps = true;  ///< the slowly varying 1..100 delta-pose noise factor
   bool record = false;  ///< keep time series for plots
 };

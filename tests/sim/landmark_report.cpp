@@ -1,5 +1,6 @@
 #include "tests/sim/landmark_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "plot/plot.hpp"
@@ -15,7 +16,8 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
       .value("wall_s", r.wall_s)
       .value("switches", r.counters.switches)
       .value("targets_reached", r.targets_reached)
-      .value("gravity_pseudo_measurement", config.gravity);
+      .value("gravity_pseudo_measurement", config.gravity)
+      .value("first_estimate_jacobians", config.first_estimate_jacobians);
   json.begin_object("nees")
       .value("position", r.stats.position.nees_mean())
       .value("velocity", r.stats.velocity.nees_mean())
@@ -29,6 +31,12 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
         .value("yaw_rad", r.halves[std::size_t(h)].yaw_3sigma_rad)
         .end_object();
   }
+  std::vector<double> position, yaw;
+  for (const HalfMaxima& m : r.hourly) {
+    position.push_back(m.position_3sigma_m);
+    yaw.push_back(m.yaw_3sigma_rad);
+  }
+  json.begin_object("per_hour").array("position_m", position).array("yaw_rad", yaw).end_object();
   json.end_object();
   json.begin_object("rmse")
       .value("position_m", r.stats.position.rmse_norm())
@@ -57,6 +65,14 @@ void print_landmark_summary(const LandmarkResult& r) {
   std::printf("  max 3 sigma     first half: %.3f m, %.4f rad yaw   second half: %.3f m, %.4f rad yaw\n",
               r.halves[0].position_3sigma_m, r.halves[0].yaw_3sigma_rad, r.halves[1].position_3sigma_m,
               r.halves[1].yaw_3sigma_rad);
+  if (r.hourly.size() > 1) {
+    double lo = 1e300, hi = 0.0;
+    for (const HalfMaxima& m : r.hourly) {
+      lo = std::min(lo, m.position_3sigma_m);
+      hi = std::max(hi, m.position_3sigma_m);
+    }
+    std::printf("  max 3 sigma per hour: position %.4f .. %.4f m over %zu hours\n", lo, hi, r.hourly.size());
+  }
   std::printf("  RMSE            position %.4f m  velocity %.4f m/s  attitude %.4f rad\n",
               r.stats.position.rmse_norm(), r.stats.velocity.rmse_norm(), r.stats.attitude.rmse_norm());
   std::printf("  PRFs augmented %llu, PRF updates %llu, psd violations %llu, diverged %s, rejections %llu\n",

@@ -20,6 +20,7 @@ struct LandmarkConfig {
   int imu_ticks_per_cycle = 2;  ///< filter at 90 Hz
   double delay_s = 0.1;         ///< VO and PRF measurement delay
   bool gravity = true;
+  bool first_estimate_jacobians = true;  ///< LrInsOptions::first_estimate_jacobians
   estimation::SwitchRotation rotation = estimation::SwitchRotation::kYawOnly;
   bool record = false;              ///< time series (1 Hz) and a zoom window for plots
   double zoom_start_h = 12.0;       ///< Fig. 2: 2 minutes at 12 h
@@ -44,6 +45,7 @@ struct LandmarkResult {
   estimation::LrInsCounters counters;
   estimation::RejectionCounters rejections;
   std::array<HalfMaxima, 2> halves{};
+  std::vector<HalfMaxima> hourly;  ///< the same maxima per simulated hour
   std::uint64_t targets_reached = 0;
   std::uint64_t psd_violations = 0;  ///< cycles whose covariance was not a valid PSD matrix
   bool diverged = false;

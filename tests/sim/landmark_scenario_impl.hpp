@@ -78,6 +78,7 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
   options.prf_line = trigger_options.line;
   options.prf_max_delay_s = config.delay_s + 0.25;
   options.gravity_enabled = config.gravity;
+  options.first_estimate_jacobians = config.first_estimate_jacobians;
   auto filter = std::make_unique<Filter>(options);
   estimation::InitialSigmas sigma;
   sigma.pos_m = 1e-3;
@@ -153,11 +154,14 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
     }
     result.stats.add(err);
     const double t_s = double(truth.t_ns) * 1e-9;
-    HalfMaxima& half = result.halves[t_s < 0.5 * total_s ? 0 : 1];
-    for (int i = 0; i < 3; ++i) {
-      half.position_3sigma_m = std::max(half.position_3sigma_m, 3.0 * std::sqrt(err.cov_p(i, i)));
+    const auto hour = std::size_t(t_s / 3600.0);
+    if (result.hourly.size() <= hour) result.hourly.resize(hour + 1);
+    for (HalfMaxima* m : {&result.halves[t_s < 0.5 * total_s ? 0 : 1], &result.hourly[hour]}) {
+      for (int i = 0; i < 3; ++i) {
+        m->position_3sigma_m = std::max(m->position_3sigma_m, 3.0 * std::sqrt(err.cov_p(i, i)));
+      }
+      m->yaw_3sigma_rad = std::max(m->yaw_3sigma_rad, 3.0 * std::sqrt(err.cov_att(2, 2)));
     }
-    half.yaw_3sigma_rad = std::max(half.yaw_3sigma_rad, 3.0 * std::sqrt(err.cov_att(2, 2)));
     if (config.record && truth.t_ns >= next_record_ns) {
       next_record_ns += 1'000'000'000;
       LandmarkSeries& s = result.series;

@@ -13,17 +13,19 @@ constexpr const char* kUsage = R"(navbox-sim - LR-INS scenarios of the thesis, i
 
 usage:
   navbox-sim flight [--f HZ] [--delay S] [--seed N] [--duration S] [--filter-hz HZ]
-                    [--no-gravity] [--json FILE] [--plot FILE.png]
+                    [--no-gravity] [--no-fej] [--json FILE] [--plot FILE.png]
       Paper 3 §5.1 / Figs. 13-14: the 300 s flight (flip, slow square, random fast
       flight) with a keyframe delta-pose sensor at f Hz and delay d.
       Defaults: --f 9.5 --delay 0.1 --seed 1 --duration 300 --filter-hz 100.
+      --no-fej: every Jacobian at the current estimate (the thesis' plain EKF)
+      instead of first-estimate Jacobians for the unobservable yaw.
   navbox-sim montecarlo [--runs N] [--quick] [--threads N] [--duration S] [--json FILE] [--plot FILE.png]
       Paper 3 Fig. 15: RMSE over f = 15..1 Hz and delay = dt..1/f-dt (dt = 5 ms),
       N runs per cell (default 20) on all cores. --quick: a small grid.
-  navbox-sim lr24h [--hours H] [--seed N] [--json FILE] [--plot FILE.png]
+  navbox-sim lr24h [--hours H] [--seed N] [--no-fej] [--json FILE] [--plot FILE.png]
       Paper 4 §4.1 / Table 1: landmark flight with reference switching, NEES and
       covariance bounds (default 24 h).
-  navbox-sim precision [--hours H] [--seed N] [--json FILE]
+  navbox-sim precision [--hours H] [--seed N] [--no-fej] [--json FILE]
       The landmark flight four ways: LR-UD float/double, naive dense EKF float/double.
   navbox-sim fly [--mission NAME] [--seed N] [--seeds N] [--no-observer] [--json FILE] [--plot FILE.png]
       Flight-control issue: a mission flown closed loop on the LR-INS estimate (simulated

@@ -11,9 +11,10 @@ namespace navbox::sim {
 namespace {
 
 TEST(FlightScenario, ThesisFlightMeetsTheVelocityBoundAndIsConsistent) {
-  // Share of samples inside 3 sigma: >= 99 % over the seeds together; a single
-  // 300 s run has strongly time-correlated errors and may dip slightly below
-  // (seed 1: 98.9 % for velocity), which is why each run only gets 98.5 %.
+  // Share of samples inside 3 sigma: >= 99 % for velocity in every run and for
+  // position over the seeds together; a single 300 s run has strongly
+  // time-correlated errors (seed 3 holds its height error at 3.0 sigma for
+  // 10 s: 98.9 % of position samples), so a run's position only gets 98.5 %.
   double position_inside = 0.0, velocity_inside = 0.0;
   const std::uint64_t seeds[] = {1, 2, 3, 4};
   for (std::uint64_t seed : seeds) {
@@ -24,7 +25,7 @@ TEST(FlightScenario, ThesisFlightMeetsTheVelocityBoundAndIsConsistent) {
     EXPECT_LE(v[0], 0.03) << "seed " << seed;
     EXPECT_LE(v[1], 0.03) << "seed " << seed;
     EXPECT_GE(r.stats.position.within_3sigma(), 0.985) << "seed " << seed;
-    EXPECT_GE(r.stats.velocity.within_3sigma(), 0.985) << "seed " << seed;
+    EXPECT_GE(r.stats.velocity.within_3sigma(), 0.99) << "seed " << seed;
     EXPECT_GT(r.counters.delta_pose_updates, 2700u);
     EXPECT_LE(r.max_slots, 6);
     EXPECT_EQ(r.filter_allocations, 0u);

@@ -51,6 +51,7 @@ Snapshot snapshot(const F& f) {
     d.landmark = sl.landmark;
     d.pose.p_nav_m = sl.pose.p_nav_m.template cast<double>();
     d.pose.q_nav = sl.pose.q_nav.template cast<double>();
+    d.p_first_nav_m = sl.p_first_nav_m;
     s.slots.push_back(d);
   }
   s.queued = f.queued_measurements();
