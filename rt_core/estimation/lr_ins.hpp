@@ -121,6 +121,7 @@ struct LrInsCounters {
   std::uint64_t switches = 0;
   std::uint64_t delta_pose_updates = 0;
   std::uint64_t prf_updates = 0;
+  std::uint64_t reference_prf_updates = 0;  ///< observations of the reference landmark (absolute)
   std::uint64_t baro_updates = 0;
   std::uint64_t gravity_updates = 0;
   std::uint64_t imu_steps_without_covariance = 0;  ///< IMU record ring overflowed
@@ -177,7 +178,9 @@ class LrIns {
   [[nodiscard]] const RejectionCounters& rejections() const { return rejections_; }
   [[nodiscard]] const LrInsCounters& counters() const { return counters_; }
   [[nodiscard]] std::uint32_t frame_id() const { return frame_id_; }
-  [[nodiscard]] std::optional<std::uint32_t> reference_landmark() const { return reference_landmark_; }
+  [[nodiscard]] std::optional<std::uint32_t> reference_landmark() const {
+    return reference_prf_ ? std::optional<std::uint32_t>(reference_prf_->landmark) : std::nullopt;
+  }
   [[nodiscard]] std::optional<int> prf_slot(std::uint32_t landmark) const;
   [[nodiscard]] std::optional<int> clone_slot(std::uint32_t line, std::uint64_t seq) const;
   /// Switch events since the last call (at most one per cycle).
@@ -252,6 +255,7 @@ class LrIns {
   Outcome process(const Measurement& m);
   Outcome process_delta_pose(const DeltaPose& m);
   Outcome process_prf(const PrfObservation& m);
+  Outcome process_reference_prf(const PrfObservation& m, int clone_slot);
   Outcome process_baro(const BaroSample& m);
   void gravity_update();
   math::UpdateResult update(int rows, const Vec6<S>& residual, const Mat6<S>& r, double gate);
@@ -285,7 +289,16 @@ class LrIns {
   std::optional<PendingAugmentation> augmentation_;
   std::optional<PendingSwitch> switch_;
   std::uint64_t reference_clones_ = 0;  ///< seq of the last pose reference clone
-  std::optional<std::uint32_t> reference_landmark_;
+  /// The landmark of the current frame after a switch into a PRF: its pose in
+  /// this frame (position zero by definition) and the attitude uncertainty the
+  /// switch left it (the tilt after a yaw-only switch, none after a full one).
+  /// Its observations are absolute pose measurements (Paper 4 §3.3).
+  struct ReferencePrf {
+    std::uint32_t landmark = 0;
+    math::Quat<double> q_nav = math::Quat<double>::Identity();
+    math::Mat3<double> att_cov = math::Mat3<double>::Zero();
+  };
+  std::optional<ReferencePrf> reference_prf_;
   std::optional<SwitchEvent> switch_event_;
   std::uint32_t frame_id_ = 0;
   int cycles_since_gravity_ = 0;

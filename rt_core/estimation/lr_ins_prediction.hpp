@@ -254,7 +254,16 @@ void LrIns<S, Cov>::cycle() {
 
   std::optional<SwitchTransform<double>> transform;
   int switch_slot = -1;
+  math::Mat3<double> reference_att_cov = math::Mat3<double>::Zero();  // of a PRF target, old frame
+  math::Quat<double> switch_target_pose = math::Quat<double>::Identity();
   if (switching) {
+    for (int i = 0; i < slot_count_; ++i) {
+      if (!is_switch_target(slots_[std::size_t(i)]) || !switch_->into_prf) continue;
+      math::Mat3<S> b;
+      const int a = slot_index(i) + kSlotAtt;
+      cov_.covariance_block(a, a, b);
+      reference_att_cov = b.template cast<double>();
+    }
     SlotPose<double> ref{};
     for (int i = 0; i < count; ++i) {
       if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
@@ -266,6 +275,7 @@ void LrIns<S, Cov>::cycle() {
       cov_.prediction() = staged_;
     } else {
       ref = next[std::size_t(switch_slot)].pose;
+      switch_target_pose = ref.q_nav;
     }
     if (switch_) {
       transform = switch_transform<double>(ref, switch_->rotation);
@@ -302,8 +312,17 @@ void LrIns<S, Cov>::cycle() {
     e.p_ref_nav_m = transform->p_ref_nav_m.template cast<double>();
     e.r_apply = transform->r_apply.template cast<double>();
     switch_event_ = e;
-    reference_landmark_ = switch_->into_prf ? std::optional<std::uint32_t>(switch_->landmark)
-                                            : std::nullopt;
+    reference_prf_.reset();
+    if (switch_->into_prf) {
+      // The attitude error the new frame leaves the landmark: C (I - J) dsigma_ref.
+      const math::Mat3<double> a =
+          transform->r_apply.transpose() * (math::Mat3<double>::Identity() - transform->j_att);
+      ReferencePrf ref;
+      ref.landmark = switch_->landmark;
+      ref.q_nav = transform->orientation(switch_target_pose);
+      ref.att_cov = a * reference_att_cov * a.transpose();
+      reference_prf_ = ref;
+    }
     switch_.reset();
   }
 

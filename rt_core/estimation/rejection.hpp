@@ -22,7 +22,6 @@ enum class Rejection : std::uint8_t {
   kQueueFull,              ///< input queue full; the input is dropped
   kUnknownSensor,          ///< odometry sensor index not configured
   kUnknownPrf,             ///< switch into a PRF the filter does not hold
-  kPrfIsReference,         ///< observation of the landmark that is the current frame
   kBaroFrameUnreferenced,  ///< barometer after a switch: its height datum is lost
   kNotInitialized,
   kNumericalFailure,
@@ -35,8 +34,8 @@ inline constexpr const char* rejection_name(Rejection r) {
       "unknown_trigger",        "expired_trigger",        "duplicate_trigger",
       "measurement_too_old",    "time_backwards",         "trigger_too_late",
       "clone_capacity_full",    "gate_outlier",           "queue_full",
-      "unknown_sensor",         "unknown_prf",            "prf_is_reference",
-      "baro_frame_unreferenced", "not_initialized",       "numerical_failure"};
+      "unknown_sensor",         "unknown_prf",            "baro_frame_unreferenced",
+      "not_initialized",        "numerical_failure"};
   return names[std::size_t(r)];
 }
 

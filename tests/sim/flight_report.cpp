@@ -32,6 +32,7 @@ void write_counters_json(JsonWriter& json, const estimation::LrInsCounters& c,
       .value("switches", c.switches)
       .value("delta_pose_updates", c.delta_pose_updates)
       .value("prf_updates", c.prf_updates)
+      .value("reference_prf_updates", c.reference_prf_updates)
       .value("baro_updates", c.baro_updates)
       .value("gravity_updates", c.gravity_updates)
       .end_object();

@@ -75,9 +75,11 @@ void print_landmark_summary(const LandmarkResult& r) {
   }
   std::printf("  RMSE            position %.4f m  velocity %.4f m/s  attitude %.4f rad\n",
               r.stats.position.rmse_norm(), r.stats.velocity.rmse_norm(), r.stats.attitude.rmse_norm());
-  std::printf("  PRFs augmented %llu, PRF updates %llu, psd violations %llu, diverged %s, rejections %llu\n",
+  std::printf("  PRFs augmented %llu, PRF updates %llu (+ %llu of the reference landmark), psd violations %llu, "
+              "diverged %s, rejections %llu\n",
               static_cast<unsigned long long>(r.counters.prfs_augmented),
               static_cast<unsigned long long>(r.counters.prf_updates),
+              static_cast<unsigned long long>(r.counters.reference_prf_updates),
               static_cast<unsigned long long>(r.psd_violations), r.diverged ? "yes" : "no",
               static_cast<unsigned long long>(r.rejections.total()));
 }

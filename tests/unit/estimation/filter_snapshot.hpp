@@ -67,7 +67,8 @@ inline bool same_counters(const LrInsCounters& a, const LrInsCounters& b) {
          a.clones_marginalized == b.clones_marginalized && a.clones_evicted == b.clones_evicted &&
          a.prfs_augmented == b.prfs_augmented && a.prfs_dropped == b.prfs_dropped &&
          a.switches == b.switches && a.delta_pose_updates == b.delta_pose_updates &&
-         a.prf_updates == b.prf_updates && a.baro_updates == b.baro_updates &&
+         a.prf_updates == b.prf_updates && a.reference_prf_updates == b.reference_prf_updates &&
+         a.baro_updates == b.baro_updates &&
          a.gravity_updates == b.gravity_updates &&
          a.imu_steps_without_covariance == b.imu_steps_without_covariance;
 }

@@ -285,6 +285,54 @@ TEST_F(Switch, EstimateRelativeToTrueLandmarkAfterFullSwitch) {
             0.05);
 }
 
+TEST_F(Switch, ReferenceLandmarkObservationIsAnAbsolutePoseUpdate) {
+  // Paper 4 §3.3: after the switch, eq. 18 of the reference landmark is an
+  // absolute pose measurement. A twin without the observations runs along.
+  start(make_options(1, true));
+  switch_and_check(true, SwitchRotation::kYawOnly);
+  ASSERT_EQ(f_->reference_landmark(), std::optional<std::uint32_t>(1));
+  auto twin = std::make_unique<UdFilter>(*f_);
+  DelayLine twin_delays;
+  const Mat6d prf_cov = pose_covariance(0.02, 0.01);
+  for (int k = 0; k < 200; ++k) {
+    const Sim::Tick tick = sim_->tick();
+    ++ticks_;
+    feed_tick(*f_, tick);
+    feed_tick(*twin, tick);
+    for (const auto& tr : tick.triggers) {
+      vo_.on_trigger(*sim_, delays_, tr);
+      if (tr.seq % 2 == 0) {
+        delays_.push(tr.t_ns + 100 * kMs, sim_->prf_observation(1, kLandmark, tr.line, tr.seq, prf_cov, true));
+      }
+    }
+    for (const Input& in : delays_.pop_due(sim_->time_ns())) {
+      EXPECT_FALSE(feed(*f_, in));
+      if (std::holds_alternative<DeltaPose>(in)) {
+        EXPECT_FALSE(feed(*twin, in));
+      }
+    }
+    if (ticks_ % 4 == 0) {
+      f_->cycle();
+      twin->cycle();
+    }
+  }
+  EXPECT_EQ(f_->rejections().total(), 0u);
+  EXPECT_GE(f_->counters().reference_prf_updates, 4u);
+  EXPECT_EQ(f_->counters().prf_updates, twin->counters().prf_updates);
+  const Snapshot s = snapshot(*f_), t = snapshot(*twin);
+  // The absolute measurements bound position and yaw relative to the landmark.
+  for (int i : {kPos, kPos + 1, kPos + 2, kAtt + 2}) EXPECT_LT(s.p(i, i), 0.5 * t.p(i, i)) << i;
+  // And the estimate agrees with the truth in the landmark's yaw frame.
+  const DirectState<double>& x = sim_->truth().state();
+  const Mat3 r_yaw = math::rotation_about_z<double>(math::yaw_of<double>(kLandmark.q_nav.toRotationMatrix()));
+  const Vec3 dp = r_yaw.transpose() * (x.p_nav_body_m - kLandmark.p_nav_m) - s.x.p_nav_body_m;
+  const Vec3 da = attitude_difference(Quat(r_yaw.transpose()) * x.q_nav_body, s.x.q_nav_body);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(dp(i)), 5.0 * std::sqrt(s.p(kPos + i, kPos + i))) << i;
+    EXPECT_LT(std::abs(da(i)), 5.0 * std::sqrt(s.p(kAtt + i, kAtt + i))) << i;
+  }
+}
+
 TEST_F(Switch, GravityPseudoMeasurementUsesTheNewFrame) {
   // The specific force collected for the gravity pseudo-measurement before
   // the switch must be re-expressed with the rest. A yaw-only switch into the

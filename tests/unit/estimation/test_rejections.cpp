@@ -326,14 +326,15 @@ TEST_F(Rejections, SwitchIntoUnknownPrf) {
   EXPECT_EQ(f_->frame_id(), 0u);
 }
 
-TEST_F(Rejections, ObservationOfCurrentReferenceLandmark) {
+TEST_F(Rejections, OutlierObservationOfTheReferenceLandmark) {
   ASSERT_FALSE(f_->request_switch_to_prf(1, SwitchRotation::kYawOnly));
   f_->cycle();
   ASSERT_EQ(f_->frame_id(), 1u);
   ASSERT_EQ(f_->reference_landmark(), std::optional<std::uint32_t>(1));
-  const PrfObservation p =
+  PrfObservation p =
       sim_->prf_observation(1, kLandmark, kLine0, clones_on(kLine0).back(), prf_cov_, false);
-  expect_refused_at_cycle([&](UdFilter& f) { return f.add_prf(p); }, Rejection::kPrfIsReference);
+  p.p_cam_prf.x() += 100.0 * 0.02;
+  expect_refused_at_cycle([&](UdFilter& f) { return f.add_prf(p); }, Rejection::kGateOutlier);
 }
 
 TEST_F(Rejections, BarometerAfterSwitch) {
