@@ -77,6 +77,7 @@ struct FilterConfig {
   int max_keyframes = 0;              ///< keyframes the VO may hold
   double odometry_max_delay_s = 0.0;  ///< older clones not named by a keyframe are released
   int max_updates_per_cycle = 0;      ///< measurements processed per filter cycle
+  double baro_sigma_m = 0.0;          ///< the IMU's barometer as a height, 1 sigma; 0: not fused
   std::string thread;
 };
 

@@ -170,6 +170,7 @@ class Reader {
           "odometry_max_delay_s");
     store(f.max_updates_per_cycle, r.integer("max_updates_per_cycle", Need::kRequired, 1, 64),
           parsed_, r, "max_updates_per_cycle");
+    store(f.baro_sigma_m, r.number("baro_sigma_m", Need::kOptional), parsed_, r, "baro_sigma_m");
     store(f.thread, r.text("thread", Need::kRequired), parsed_, r, "thread");
   }
 

@@ -96,6 +96,14 @@ class DeviceRules : public rules::RuleContext {
   void filter() {
     if (!c_.filter) return;
     const FilterConfig& f = *c_.filter;
+    if (ok("filter", "baro_sigma_m") && f.baro_sigma_m != 0.0) {
+      if (!(f.baro_sigma_m > 0.0)) {
+        add(line("filter", "baro_sigma_m"), "baro_sigma_m must be positive (leave it out to not fuse the barometer)");
+      } else if (c_.imu && ok("imu", "model") && c_.imu->model != ImuModel::kAdis16407) {
+        add(line("filter", "baro_sigma_m"), "baro_sigma_m is set but the " + std::string(adis_limits(c_.imu->model).name) +
+                                                " has no barometer (only the ADIS16407 has BARO_OUT)");
+      }
+    }
     if (ok("filter", "odometry_max_delay_s") && !(f.odometry_max_delay_s > 0.0)) {
       add(line("filter", "odometry_max_delay_s"), "odometry_max_delay_s must be positive");
       return;

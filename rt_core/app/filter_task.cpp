@@ -38,10 +38,27 @@ void FilterTask::step(std::int64_t now_ns) {
   }
   estimation::PrfObservation prf;
   while (channels_.prf_observations.try_pop(prf)) (void)filter_.add_prf(prf);
+  if (options_.baro_sigma_m > 0.0) take_altitude();
   filter_.cycle();
   ++cycles_;
   channels_.watchdog.heartbeat(channels_.filter_source);
   publish(now_ns);
+}
+
+void FilterTask::take_altitude() {
+  RawAltitude a;
+  if (!channels_.raw_altitude.try_read(a) || a.seq == altitude_seq_) return;
+  altitude_seq_ = a.seq;
+  if (datum_samples_ < options_.baro_datum_samples) {
+    datum_sum_m_ += a.height_m - filter_.state().p_nav_body_m.z();
+    ++datum_samples_;
+    return;
+  }
+  estimation::BaroSample b;
+  b.t_ns = a.t_ns;
+  b.height_m = a.height_m - datum_sum_m_ / double(datum_samples_);
+  b.sigma_m = options_.baro_sigma_m;
+  (void)filter_.add_baro(b);  // refused and counted after a reference switch
 }
 
 void FilterTask::publish(std::int64_t now_ns) {

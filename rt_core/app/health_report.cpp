@@ -208,9 +208,10 @@ bool HealthReporter::print_final(std::FILE* out, const std::string& json_file, c
       first = false;
     }
     std::fprintf(j, "},\n");
-    std::fprintf(j, "  \"filter\": {\"cycles\": %llu, \"clones\": %llu, \"delta_pose_updates\": %llu, \"rejections\": %llu, \"max_slots_now\": %d},\n",
+    std::fprintf(j, "  \"filter\": {\"cycles\": %llu, \"clones\": %llu, \"delta_pose_updates\": %llu, \"baro_updates\": %llu, \"rejections\": %llu, \"max_slots_now\": %d},\n",
                  static_cast<unsigned long long>(fs.cycles), static_cast<unsigned long long>(fs.counters.clones_taken),
                  static_cast<unsigned long long>(fs.counters.delta_pose_updates),
+                 static_cast<unsigned long long>(fs.counters.baro_updates),
                  static_cast<unsigned long long>(fs.rejections_total), fs.slot_count);
   }
   if (have_ls) {

@@ -1,6 +1,7 @@
 #include "rt_core/app/rt_process.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -253,6 +254,13 @@ int run_rt_process(const RtOptions& options) {
   // --- the filter --------------------------------------------------------------------------
   auto filter = std::make_unique<RtFilter>(filter_options(b, camera));
   estimation::InitialSigmas sigma;
+  FilterTaskOptions filter_task_options;
+  filter_task_options.period_ns = period_ns(b.thread("filter").period_s);
+  filter_task_options.baro_sigma_m = b.filter->baro_sigma_m;
+  // The barometer's datum is its mean over the first samples: its error is the
+  // filter's initial height uncertainty relative to what the barometer reads.
+  const double datum_sigma_m =
+      filter_task_options.baro_sigma_m / std::sqrt(double(filter_task_options.baro_datum_samples));
   const std::int64_t t0_ns = clock.now_ns() + 300'000'000;  // threads are up well before
   if (sim) {
     // The simulated world hands the filter its initial pose with an error
@@ -263,6 +271,7 @@ int run_rt_process(const RtOptions& options) {
     sigma.att_rad = 0.01;
     sigma.accel_bias_mps2 = noise.accel_bias_init_sigma_mps2;
     sigma.gyro_bias_radps = noise.gyro_bias_init_sigma_radps;
+    sigma.height_m = std::hypot(sigma.pos_m, datum_sigma_m);
     hardware->anchor(t0_ns);
     const auto x0 = sim::initial_estimate(hardware->truth(), sigma, sim::derive_seed(options.seed, 104));
     if (!filter->initialize(x0, t0_ns, sigma)) {
@@ -275,6 +284,7 @@ int run_rt_process(const RtOptions& options) {
       return start_failure("static alignment (keep the vehicle still at start-up)", s);
     }
     sigma = alignment.sigmas;
+    sigma.height_m = std::hypot(sigma.pos_m, datum_sigma_m);
     if (!filter->initialize(alignment.x0, alignment.t_ns, sigma)) {
       std::fprintf(stderr, "navbox-rt: filter initialization refused the aligned state\n");
       return 1;
@@ -298,7 +308,7 @@ int run_rt_process(const RtOptions& options) {
   ImuTask imu_task(imu, data_ready, clock, *channels, {period_ns(imu_thread.period_s > 0 ? imu_thread.period_s : 1.0 / b.imu->sample_rate_hz)},
                    FilterTask::snapshot_of(*filter));
   TriggerTask trigger_task(capture, *trigger_gpio, clock, *channels, period_ns(1.0 / b.trigger->camera_rate_hz));
-  FilterTask filter_task(*filter, clock, *channels, {period_ns(b.thread("filter").period_s)});
+  FilterTask filter_task(*filter, clock, *channels, filter_task_options);
   LinkTask link_task(dds, clock, *channels);
   ControlTask control_task(clock, *channels, period_ns(b.thread("control").period_s), autopilot, flight_options,
                            &link_task.status());

@@ -75,6 +75,7 @@ struct LrInsOptions {
 
 struct InitialSigmas {
   double pos_m = 0.0;
+  double height_m = -1.0;  ///< z alone (e.g. the error of a barometer's datum); < 0: pos_m
   double vel_mps = 0.01;
   double att_rad = 0.01;
   double accel_bias_mps2 = 0.01;

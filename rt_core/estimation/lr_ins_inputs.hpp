@@ -12,6 +12,7 @@ bool LrIns<S, Cov>::initialize(const DirectState<double>& x0, std::int64_t t_ns,
   g_nav_ = math::Vec3<double>(0.0, 0.0, -options_.gravity_mps2);
   Eigen::Matrix<S, kMainSize, 1> var;
   var.template segment<3>(kPos).setConstant(S(sigma.pos_m * sigma.pos_m));
+  if (sigma.height_m >= 0.0) var(kPos + 2) = S(sigma.height_m * sigma.height_m);
   var.template segment<3>(kVel).setConstant(S(sigma.vel_mps * sigma.vel_mps));
   var.template segment<3>(kAtt).setConstant(S(sigma.att_rad * sigma.att_rad));
   var.template segment<3>(kAccBias).setConstant(S(sigma.accel_bias_mps2 * sigma.accel_bias_mps2));

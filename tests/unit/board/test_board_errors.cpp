@@ -308,6 +308,14 @@ TEST_F(BoardErrors, FilterClonesBelowTheWorstCase) {
       "max_clones 9 is fewer than the worst case 10 = max_keyframes 5 + 5 triggers in flight");
 }
 
+TEST_F(BoardErrors, BarometerNoiseNeedsAnImuWithABarometer) {
+  const int line = t_.add("filter", "baro_sigma_m = -0.3");
+  EXPECT_ERROR(load(t_), line, "baro_sigma_m must be positive");
+  t_.set("filter", "baro_sigma_m", "0.3");
+  t_.set("imu", "model", "adis16470");
+  EXPECT_ERROR(load(t_), line, "baro_sigma_m is set but the ADIS16470 has no barometer");
+}
+
 TEST_F(BoardErrors, DevicesMustMatchTheHalPort) {
   const int port = t_.key("imu", "spi_device");
   auto e = load(t_);
