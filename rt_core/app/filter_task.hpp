@@ -27,7 +27,7 @@ struct FilterTaskOptions {
   /// Its datum: the mean of the first samples' height minus the filter's own
   /// (the filter's frame starts at its initial height). Its error,
   /// baro_sigma_m / sqrt(samples), belongs in the initial height sigma.
-  int baro_datum_samples = 50;  // 2 s at the ADIS16407's 25 Hz: 0.04 m for 0.3 m
+  int baro_datum_samples = 125;  // 5 s at the ADIS16407's 25 Hz: 0.027 m for 0.3 m
 };
 
 class FilterTask {

@@ -112,8 +112,8 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
   // The simulated VO's delta poses crossed DDS and the filter used them.
   EXPECT_GT(number_after(report, "delta_poses_accepted"), 50.0);
   EXPECT_GT(number_after(report, "delta_pose_updates"), 50.0);
-  // The ADIS16407's barometer (25 Hz) is fused after its 2 s datum.
-  EXPECT_GT(number_after(report, "baro_updates"), 150.0);
+  // The ADIS16407's barometer (25 Hz) is fused after its 5 s datum.
+  EXPECT_GT(number_after(report, "baro_updates"), 100.0);
   EXPECT_EQ(number_after(report, "rejected"), 0.0);
   // With odometry the position error stays at the VO's level (pure inertial
   // drift reaches about 1 m in 10 s with this IMU).
