@@ -251,6 +251,9 @@ class LrIns {
                          int count, int switch_slot);
   void add_staged_row(int final_row, S coefficient, int staged_row);
   void apply_switch_to_direct_states(const SwitchTransform<double>& t);
+  struct ReferencePrf;
+  [[nodiscard]] ReferencePrf reference_prf_after(const SwitchTransform<double>& t, const math::Quat<double>& q_nav_ref,
+                                                 const math::Mat3<double>& att_cov_ref) const;
 
   // Updates (lr_ins_updates.hpp).
   Outcome process(const Measurement& m);

@@ -254,17 +254,15 @@ void LrIns<S, Cov>::cycle() {
 
   std::optional<SwitchTransform<double>> transform;
   int switch_slot = -1;
-  math::Mat3<double> reference_att_cov = math::Mat3<double>::Zero();  // of a PRF target, old frame
-  math::Quat<double> switch_target_pose = math::Quat<double>::Identity();
+  SlotPose<double> ref{};
+  math::Mat3<double> ref_att_cov = math::Mat3<double>::Zero();  // a PRF target's, before the switch
   if (switching) {
     for (int i = 0; i < slot_count_; ++i) {
       if (!is_switch_target(slots_[std::size_t(i)]) || !switch_->into_prf) continue;
       math::Mat3<S> b;
-      const int a = slot_index(i) + kSlotAtt;
-      cov_.covariance_block(a, a, b);
-      reference_att_cov = b.template cast<double>();
+      cov_.covariance_block(slot_index(i) + kSlotAtt, slot_index(i) + kSlotAtt, b);
+      ref_att_cov = b.template cast<double>();
     }
-    SlotPose<double> ref{};
     for (int i = 0; i < count; ++i) {
       if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
     }
@@ -275,7 +273,6 @@ void LrIns<S, Cov>::cycle() {
       cov_.prediction() = staged_;
     } else {
       ref = next[std::size_t(switch_slot)].pose;
-      switch_target_pose = ref.q_nav;
     }
     if (switch_) {
       transform = switch_transform<double>(ref, switch_->rotation);
@@ -313,16 +310,7 @@ void LrIns<S, Cov>::cycle() {
     e.r_apply = transform->r_apply.template cast<double>();
     switch_event_ = e;
     reference_prf_.reset();
-    if (switch_->into_prf) {
-      // The attitude error the new frame leaves the landmark: C (I - J) dsigma_ref.
-      const math::Mat3<double> a =
-          transform->r_apply.transpose() * (math::Mat3<double>::Identity() - transform->j_att);
-      ReferencePrf ref;
-      ref.landmark = switch_->landmark;
-      ref.q_nav = transform->orientation(switch_target_pose);
-      ref.att_cov = a * reference_att_cov * a.transpose();
-      reference_prf_ = ref;
-    }
+    if (switch_->into_prf) reference_prf_ = reference_prf_after(*transform, ref.q_nav, ref_att_cov);
     switch_.reset();
   }
 

@@ -69,6 +69,20 @@ void LrIns<S, Cov>::build_switch_rows(const SwitchTransform<double>& t,
   }
 }
 
+/// The landmark a switch went into, as the new frame sees it: at the origin,
+/// oriented R^T q_ref, with the attitude error the frame leaves it,
+/// C (I - J) dsigma_ref (the tilt after a yaw-only switch, none after a full one).
+template <typename S, typename Cov>
+auto LrIns<S, Cov>::reference_prf_after(const SwitchTransform<double>& t, const math::Quat<double>& q_nav_ref,
+                                        const math::Mat3<double>& att_cov_ref) const -> ReferencePrf {
+  const math::Mat3<double> a = t.r_apply.transpose() * (math::Mat3<double>::Identity() - t.j_att);
+  ReferencePrf r;
+  r.landmark = switch_->landmark;
+  r.q_nav = t.orientation(q_nav_ref);
+  r.att_cov = a * att_cov_ref * a.transpose();
+  return r;
+}
+
 template <typename S, typename Cov>
 void LrIns<S, Cov>::apply_switch_to_direct_states(const SwitchTransform<double>& t) {
   x_.p_nav_body_m = t.position(x_.p_nav_body_m);
