@@ -34,3 +34,20 @@ set_tests_properties(navbox-latency-short PROPERTIES FIXTURES_SETUP navbox_laten
 set_tests_properties(navbox-latency-plot PROPERTIES FIXTURES_REQUIRED navbox_latency_hist)
 add_test(NAME navbox-latency-bad-option COMMAND navbox-latency -x)
 set_tests_properties(navbox-latency-bad-option PROPERTIES WILL_FAIL TRUE)
+
+# The comparison script in both modes, briefly and without the load: both
+# tools run, both summaries are read and the ratio is printed.
+find_program(NAVBOX_CYCLICTEST cyclictest)
+if(NAVBOX_CYCLICTEST)
+  foreach(mode sequential concurrent)
+    set(flag "")
+    if(mode STREQUAL "concurrent")
+      set(flag "--concurrent")
+    endif()
+    add_test(NAME navbox-latency-compare-${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cyclictest.sh ${flag} -D 1 --no-load
+                     --navbox $<TARGET_FILE:navbox-latency> --out ${CMAKE_CURRENT_BINARY_DIR}/compare-${mode})
+    set_tests_properties(navbox-latency-compare-${mode} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "ratio navbox/cyclictest [0-9]" TIMEOUT 60)
+  endforeach()
+endif()
