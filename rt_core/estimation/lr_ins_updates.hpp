@@ -173,14 +173,15 @@ void LrIns<S, Cov>::gravity_update() {
   f_time_sum_s_ = 0.0;
   const GravityModel<double> model = gravity_model<double>(x_.q_nav_body, f_nav, g_nav_);
   if (!(model.residual.norm() <= options_.gravity_max_accel_mps2)) return;
-  // Only the horizontal rows: the vertical row of -[g]x is zero, so it would
-  // only tell the accelerometer bias from the vertical acceleration, which is
-  // time-correlated flight motion, not white noise.
+  // Only the rows across gravity: the row along it of -[g]x is zero, so it
+  // would only tell the accelerometer bias from the vertical acceleration,
+  // which is time-correlated flight motion, not white noise.
+  const Eigen::Matrix<double, 2, 3> rows = across_gravity<double>(g_nav_);
   clear_h(2);
-  h_.template block<2, 3>(0, kAtt) = model.h_att.template topRows<2>().template cast<S>();
-  h_.template block<2, 3>(0, kAccBias) = model.h_accel_bias.template topRows<2>().template cast<S>();
+  h_.template block<2, 3>(0, kAtt) = (rows * model.h_att).template cast<S>();
+  h_.template block<2, 3>(0, kAccBias) = (rows * model.h_accel_bias).template cast<S>();
   Vec6<S> residual = Vec6<S>::Zero();
-  residual.template head<2>() = model.residual.template head<2>().template cast<S>();
+  residual.template head<2>() = (rows * model.residual).template cast<S>();
   const S sigma0 = S(options_.gravity_sigma_mps2);
   Mat6<S> r = Mat6<S>::Identity();
   r.template topLeftCorner<2, 2>() =

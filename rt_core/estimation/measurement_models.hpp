@@ -147,6 +147,21 @@ struct GravityModel {
   math::Mat3<S> h_accel_bias;
 };
 
+/// The two rows of the gravity pseudo-measurement: unit axes across gravity,
+/// so that acceleration and accelerometer bias along gravity stay out of it.
+/// For g along -z (the initial frame, after yaw-only switches) exactly x and
+/// y; after a full switch into a tilted frame the axes across its gravity.
+template <typename S>
+Eigen::Matrix<S, 2, 3> across_gravity(const math::Vec3<S>& g_nav) {
+  const math::Vec3<S> down = g_nav.normalized();
+  const math::Vec3<S> axis = std::abs(down.x()) < S(0.9) ? math::Vec3<S>::UnitX() : math::Vec3<S>::UnitY();
+  const math::Vec3<S> e1 = (axis - axis.dot(down) * down).normalized();
+  Eigen::Matrix<S, 2, 3> rows;
+  rows.row(0) = e1.transpose();
+  rows.row(1) = e1.cross(down).transpose();
+  return rows;
+}
+
 template <typename S>
 GravityModel<S> gravity_model(const math::Quat<S>& q_nav_body, const math::Vec3<S>& f_nav_mean,
                               const math::Vec3<S>& g_nav) {

@@ -205,6 +205,27 @@ TEST(Jacobians, GravityModel) {
   }
 }
 
+TEST(Jacobians, GravityRowsAreAcrossGravity) {
+  // The initial frame (and any after a yaw-only switch): exactly x and y.
+  const Eigen::Matrix<double, 2, 3> level = across_gravity<double>(Vec3(0.0, 0.0, -kGravity));
+  EXPECT_EQ(level, (Eigen::Matrix<double, 2, 3>() << 1, 0, 0, 0, 1, 0).finished());
+  // Tilted frames (after a full switch), including gravity along x: two
+  // orthonormal axes with no component along gravity.
+  Rng rng(9);
+  std::vector<Vec3> gs = {Vec3(-kGravity, 0.0, 0.0), Vec3(0.0, kGravity, 0.0)};
+  for (int trial = 0; trial < 20; ++trial) gs.push_back(exp_q(1.5 * rand3(rng)) * Vec3(0.0, 0.0, -kGravity));
+  for (const Vec3& g : gs) {
+    const Eigen::Matrix<double, 2, 3> rows = across_gravity<double>(g);
+    EXPECT_LT((rows * g).norm(), 1e-12);
+    EXPECT_LT((rows * rows.transpose() - Eigen::Matrix2d::Identity()).norm(), 1e-12);
+    // So an acceleration along gravity leaves the measurement unchanged.
+    const Quat q = exp_q(0.3 * rand3(rng));
+    const Vec3 f = -g + Vec3(0.1, -0.2, 0.05);
+    const GravityModel<double> m0 = gravity_model<double>(q, f, g), m1 = gravity_model<double>(q, f + 0.7 * g.normalized(), g);
+    EXPECT_LT((rows * (m1.residual - m0.residual)).norm(), 1e-12);
+  }
+}
+
 struct NavState {
   Vec3 p, v;
   Quat q;
