@@ -251,7 +251,15 @@ class LrIns {
                          int count, int switch_slot);
   void add_staged_row(int final_row, S coefficient, int staged_row);
   void apply_switch_to_direct_states(const SwitchTransform<double>& t);
-  struct ReferencePrf;
+  /// The landmark of the current frame after a switch into a PRF: its pose in
+  /// this frame (position zero by definition) and the attitude uncertainty the
+  /// switch left it (the tilt after a yaw-only switch, none after a full one).
+  /// Its observations are absolute pose measurements (Paper 4 §3.3).
+  struct ReferencePrf {
+    std::uint32_t landmark = 0;
+    math::Quat<double> q_nav = math::Quat<double>::Identity();
+    math::Mat3<double> att_cov = math::Mat3<double>::Zero();
+  };
   [[nodiscard]] ReferencePrf reference_prf_after(const SwitchTransform<double>& t, const math::Quat<double>& q_nav_ref,
                                                  const math::Mat3<double>& att_cov_ref) const;
 
@@ -293,15 +301,6 @@ class LrIns {
   std::optional<PendingAugmentation> augmentation_;
   std::optional<PendingSwitch> switch_;
   std::uint64_t reference_clones_ = 0;  ///< seq of the last pose reference clone
-  /// The landmark of the current frame after a switch into a PRF: its pose in
-  /// this frame (position zero by definition) and the attitude uncertainty the
-  /// switch left it (the tilt after a yaw-only switch, none after a full one).
-  /// Its observations are absolute pose measurements (Paper 4 §3.3).
-  struct ReferencePrf {
-    std::uint32_t landmark = 0;
-    math::Quat<double> q_nav = math::Quat<double>::Identity();
-    math::Mat3<double> att_cov = math::Mat3<double>::Zero();
-  };
   std::optional<ReferencePrf> reference_prf_;
   std::optional<SwitchEvent> switch_event_;
   std::uint32_t frame_id_ = 0;

@@ -231,11 +231,7 @@ class Sim {
     m.seq_start = seq1;
     m.seq_end = seq2;
     m.covariance = cov;
-    if (noisy) {
-      const Vec6d n = draw(rng_, cov);
-      p += n.head<3>();
-      q = (exp_q(n.tail<3>()) * q).normalized();
-    }
+    if (noisy) perturb(p, q, cov);
     m.p_c1_c2 = p;
     m.q_c1_c2 = q;
     m.keyframe_count = int(keyframes.size());
@@ -252,14 +248,17 @@ class Sim {
     m.line = line;
     m.seq = seq;
     m.covariance = cov;
-    if (noisy) {
-      const Vec6d n = draw(rng_, cov);
-      p += n.head<3>();
-      q = (exp_q(n.tail<3>()) * q).normalized();
-    }
+    if (noisy) perturb(p, q, cov);
     m.p_cam_prf = p;
     m.q_cam_prf = q;
     return m;
+  }
+
+  /// Adds pose noise n ~ N(0, cov): position additive, rotation from the left.
+  void perturb(Vec3& p, Quat& q, const Mat6d& cov) {
+    const Vec6d n = draw(rng_, cov);
+    p += n.head<3>();
+    q = (exp_q(n.tail<3>()) * q).normalized();
   }
 
   BaroSample baro(double sigma, bool noisy) {
