@@ -17,6 +17,7 @@
 #include "rt_core/math/generalized_prediction.hpp"
 #include "rt_core/math/gram_schmidt_kernels.hpp"
 #include "rt_core/math/ud_factorize.hpp"
+#include "rt_core/math/ud_marginalize.hpp"
 
 namespace navbox::math {
 
@@ -84,17 +85,32 @@ class UdCovariance {
   bool predict() {
     const Prediction& pr = prediction_;
     if (!pr.valid() || pr.old_size != n_) return false;
-    const int n = n_;
     const int m = pr.new_size;
     const int c = pr.computed_rows;
     const int nq = pr.noise_count;
     const int copies = m - c;
-    // Old states named by the hint go to the peak first; pos_(s) is where old
-    // state s is in the reordered factor.
-    for (int s = 0; s < n; ++s) pos_(s) = state_at_(s) = s;
+    // Old states no row uses are marginalized first, by rank-one updates of
+    // the rows below them (the rows above stay as they are, so copies above
+    // a removed state stay at the peak); pos_(s) is where old state s is in
+    // the reduced factor, -1 once it is gone. When no row is a copy (a
+    // reference switch) the triangularization redoes the whole factor anyway
+    // and absorbs the unused states' columns at no extra cost.
+    for (int s = 0; s < n_; ++s) unused_(s) = copies > 0 ? 1 : 0;
+    for (int i = 0; i < copies; ++i) unused_(pr.copy_from[std::size_t(i)]) = 0;
+    for (int s = 0; s < n_; ++s) {
+      for (int i = 0; i < c && unused_(s); ++i) unused_(s) = int(pr.phi(i, s) == S(0));
+    }
+    for (int s = 0, kept = 0; s < n_; ++s) pos_(s) = unused_(s) ? -1 : kept++;
+    n_ = marginalizer_.remove(u_, d_, n_, unused_);
+    const int n = n_;
+    for (int s = 0; s < pr.old_size; ++s) {
+      if (pos_(s) >= 0) state_at_(pos_(s)) = s;
+    }
+    // Old states named by the hint go to the peak next.
     for (int h = 0; h < pr.peak_hint_count; ++h) {
       const int moved = pr.peak_hint[std::size_t(h)];
       const int p = pos_(moved);
+      if (p < 0) continue;
       move_to_peak(p);
       for (int q = p; q + 1 < n; ++q) pos_(state_at_(q) = state_at_(q + 1)) = q;
       pos_(state_at_(n - 1) = moved) = n - 1;
@@ -116,7 +132,7 @@ class UdCovariance {
       for (int k = 0; k < n + nq; ++k) yi[k] = S(0);
       int lo = s0;
       if (i < c) {
-        for (int old = 0; old < n; ++old) {
+        for (int old = 0; old < pr.old_size; ++old) {
           const S a = pr.phi(i, old);
           if (a == S(0)) continue;
           const int s = pos_(old);
@@ -425,6 +441,8 @@ class UdCovariance {
   Eigen::Matrix<int, Capacity, 1> lo_, hi_;  ///< nonzero column interval of each row of y_
   Eigen::Matrix<S, Capacity, 1> coef_;       ///< dot products with the pivot, then U+(i, pivot)
   Eigen::Matrix<int, Capacity, 1> pos_, state_at_;  ///< old state <-> place after peak hints
+  Eigen::Matrix<int, Capacity, 1> unused_;  ///< old states no row of the prediction uses
+  UdMarginalizer<S, Capacity> marginalizer_;
   Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_, xs_;  ///< move_to_peak scratch
   Eigen::Matrix<S, Capacity, 1> f_, v_, k_;
   mutable Eigen::Matrix<S, kMaxMeasurement, Capacity, Eigen::RowMajor> hu_;

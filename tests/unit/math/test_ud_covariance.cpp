@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <vector>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -225,6 +227,47 @@ TYPED_TEST(UdCovarianceTest, Marginalization) {
     this->predict(marginalization(n, which[trial % 3]));
     EXPECT_LT(this->err(), this->kTol) << "n=" << n << " slot " << which[trial % 3];
     EXPECT_EQ(this->ud->size(), n - kSlot);
+  }
+}
+
+// States no row uses are marginalized by rank-one updates before the
+// triangularization, several sweeps of up to six at a time: any subset (the
+// main state's, scattered, whole slots, all but one), singular factors
+// included, with the main rows computed in the same prediction or not.
+TYPED_TEST(UdCovarianceTest, MarginalizationOfAnySubset) {
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = trial < 4 ? kCapacity : slot_index(uniform_int(this->rng, 1, 14));
+    this->init(trial % 3 == 2 ? random_singular_psd(this->rng, n, 4, 3) : random_psd(this->rng, n));
+    const int keep_count = trial == 1 ? 1 : uniform_int(this->rng, 1, n - 1);
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order[std::size_t(i)] = i;
+    std::shuffle(order.begin(), order.end(), this->rng);
+    std::vector<bool> kept(static_cast<std::size_t>(n), false);
+    for (int i = 0; i < keep_count; ++i) kept[std::size_t(order[std::size_t(i)])] = true;
+    PredictionSpec spec;
+    spec.old_size = n;
+    spec.g.resize(0, 0);
+    spec.q.resize(0);
+    const bool computed = trial % 2 == 0 && kept[0];
+    spec.phi.resize(computed ? 1 : 0, n);
+    if (computed) {  // one computed row from the kept states: x0 + 0.5 x_last kept
+      spec.phi.setZero();
+      spec.phi(0, 0) = 1.0;
+      for (int i = n - 1; i > 0; --i) {
+        if (kept[std::size_t(i)]) {
+          spec.phi(0, i) = 0.5;
+          break;
+        }
+      }
+    }
+    for (int i = computed ? 1 : 0; i < n; ++i) {
+      if (kept[std::size_t(i)]) spec.copy_from.push_back(i);
+    }
+    spec.new_size = spec.computed() + int(spec.copy_from.size());
+    this->predict(spec);
+    EXPECT_LT(this->err(), this->kTol) << "trial " << trial << " n=" << n << " kept " << keep_count;
+    EXPECT_TRUE(this->ud->valid());
+    EXPECT_EQ(this->ud->size(), spec.new_size);
   }
 }
 

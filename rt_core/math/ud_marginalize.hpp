@@ -1,0 +1,99 @@
+// Marginalization of states out of a UD factor P = U D U^T by Agee-Turner
+// rank-one updates (Bierman 1977, §V.3; Thornton & Bierman 1977).
+//
+// Removing state k leaves every row above it untouched (their covariances do
+// not involve column k) and drops the term d_k u_k u_k^T, u_k = U(0..k-1, k),
+// from the rows below: adding it back is a positive rank-one update of the
+// factor of those rows, O(k^2) instead of the O(n^3) re-triangularization of
+// every row below k. It is numerically stable (the weight c stays >= 0).
+//
+// The factor lives in the bottom-right corner of fixed row-major storage
+// (logical i at physical Capacity - n + i), as in UdCovariance.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+
+namespace navbox::math {
+
+template <typename S, int Capacity>
+class UdMarginalizer {
+ public:
+  /// Relative size below which a coupling is rounding noise.
+  static constexpr S kNoise = S(64) * std::numeric_limits<S>::epsilon();
+  using Factor = Eigen::Matrix<S, Capacity, Capacity, Eigen::RowMajor>;
+  using Diagonal = Eigen::Matrix<S, Capacity, 1>;
+
+  /// Removes the states [0, n) flagged in `removed` from the factor of size n
+  /// and compacts the rest into the corner in order. Returns the new size.
+  template <typename Flags>
+  int remove(Factor& u, Diagonal& d, int n, const Flags& removed) {
+    bool any = false;
+    for (int k = n - 1; k >= 0; --k) {  // the last first: the rows above k are final
+      if (!removed(k)) continue;
+      update_below(u, d, n, k);
+      any = true;
+    }
+    return any ? compact(u, d, n, removed) : n;
+  }
+
+ private:
+  /// U D U^T += d_k a a^T over the rows below k, a = U(0..k-1, k), column by
+  /// column from k - 1 down (Agee-Turner); each column's rows are
+  /// independent, so they overlap.
+  void update_below(Factor& u, Diagonal& d, int n, int k) {
+    const int o = Capacity - n;
+    S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
+    S c = d(o + k);
+    for (int i = 0; i < k; ++i) {
+      a_(i) = base[std::ptrdiff_t(i) * Capacity + k];
+      size_(i) = std::abs(a_(i));  // of the terms that make up a_i: its rounding error is ~eps * size
+    }
+    for (int j = k - 1; j >= 0 && c > S(0); --j) {
+      const S p = a_(j);
+      S& dj = d(o + j);
+      const S dbar = dj + c * p * p;
+      // A coupling that is rounding noise (zero in exact arithmetic) must not
+      // pour the whole remaining update into a state of zero variance, as 1/p would.
+      if (std::abs(p) <= kNoise * size_(j) || !(dbar > S(0))) continue;
+      const S b = c * p / dbar;
+      c *= dj / dbar;
+      dj = dbar;
+      S* col = base + j;
+      for (int i = 0; i < j; ++i) {
+        S& uij = col[std::ptrdiff_t(i) * Capacity];
+        const S t = p * uij;
+        a_(i) -= t;
+        size_(i) += std::abs(t);
+        uij += b * a_(i);
+      }
+    }
+  }
+
+  /// Kept states move to their new logical places; rows and columns only move
+  /// towards higher physical indices, so rows from the last down and columns
+  /// from the last down never overwrite what is still to be read.
+  template <typename Flags>
+  int compact(Factor& u, Diagonal& d, int n, const Flags& removed) {
+    const int o = Capacity - n;
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!removed(i)) place_(kept++) = i;
+    }
+    const int on = Capacity - kept;
+    for (int a = kept - 1; a >= 0; --a) {
+      const S* src = u.row(o + place_(a)).data();
+      S* dst = u.row(on + a).data();
+      for (int b = kept - 1; b > a; --b) dst[on + b] = src[o + place_(b)];
+      dst[on + a] = S(1);
+      d(on + a) = d(o + place_(a));
+    }
+    return kept;
+  }
+
+  Eigen::Matrix<int, Capacity, 1> place_;
+  Eigen::Matrix<S, Capacity, 1> a_, size_;
+};
+
+}  // namespace navbox::math
