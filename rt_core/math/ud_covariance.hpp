@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 
@@ -31,6 +32,15 @@ class UdCovariance {
   static constexpr int kCapacity = Capacity;
   static constexpr int kMaxNoise = MaxNoise;
   static constexpr int kMaxMeasurement = 6;  ///< rows of one vector measurement
+  /// |det| of a mixed triple's block, relative to its largest entry cubed,
+  /// below which it is triangularized instead of unmixed.
+  static constexpr S kMinBlockDeterminant = S(1e-3);
+  /// Largest condition number (Frobenius; 3 for a rotation) of a triple's
+  /// block that is unmixed: the unmixing divides by it, the triangularization
+  /// does not, so worse-conditioned triples are triangularized.
+  static constexpr S kMaxBlockCondition = S(30);
+  /// A pivot below this share of what it started from is rounding noise.
+  static constexpr S kCancelled = S(8) * std::numeric_limits<S>::epsilon();
 
   UdCovariance() {
     u_.setZero();
@@ -79,57 +89,44 @@ class UdCovariance {
   Prediction& prediction() { return prediction_; }
 
   /// U+ D+ U+^T = Phi~ U D U^T Phi~^T + G~ Q G~^T by one modified weighted
-  /// Gram-Schmidt triangularization of Y = [Phi~ U, G~], weights diag(D, Q).
-  /// Copied rows that form the old peak of the triangle are kept as they are;
-  /// the other rows are triangularized with their zero columns skipped.
+  /// Gram-Schmidt triangularization of Y = [Phi~ U, G~], weights diag(D, Q),
+  /// of the rows that change. Structure it exploits, in this order:
+  ///   1. old states no row uses are marginalized by rank-one updates;
+  ///   2. the peak hint moves old states to the peak (adjacent swaps);
+  ///   3. the rows at the top that map one-to-one onto the old peak, in
+  ///      order, are not triangularized: copies, and noise-free groups of
+  ///      three rows that mix one old triple with states above it (a switch
+  ///      re-expressing every pose relative to a reference at the peak).
+  ///      Hinted old states that no row keeps (that reference) stay at the
+  ///      peak as rows of their own and are marginalized afterwards.
+  ///   4. the other rows are triangularized with their zero columns skipped.
   bool predict() {
     const Prediction& pr = prediction_;
     if (!pr.valid() || pr.old_size != n_) return false;
     const int m = pr.new_size;
     const int c = pr.computed_rows;
     const int nq = pr.noise_count;
-    const int copies = m - c;
-    // Old states no row uses are marginalized first, by rank-one updates of
-    // the rows below them (the rows above stay as they are, so copies above
-    // a removed state stay at the peak); pos_(s) is where old state s is in
-    // the reduced factor, -1 once it is gone. When no row is a copy (a
-    // reference switch) the triangularization redoes the whole factor anyway
-    // and absorbs the unused states' columns at no extra cost.
-    for (int s = 0; s < n_; ++s) unused_(s) = copies > 0 ? 1 : 0;
-    for (int i = 0; i < copies; ++i) unused_(pr.copy_from[std::size_t(i)]) = 0;
-    for (int s = 0; s < n_; ++s) {
-      for (int i = 0; i < c && unused_(s); ++i) unused_(s) = int(pr.phi(i, s) == S(0));
-    }
-    for (int s = 0, kept = 0; s < n_; ++s) pos_(s) = unused_(s) ? -1 : kept++;
-    n_ = marginalizer_.remove(u_, d_, n_, unused_);
+    remove_unused_states();
+    apply_peak_hint();
     const int n = n_;
-    for (int s = 0; s < pr.old_size; ++s) {
-      if (pos_(s) >= 0) state_at_(pos_(s)) = s;
-    }
-    // Old states named by the hint go to the peak next.
-    for (int h = 0; h < pr.peak_hint_count; ++h) {
-      const int moved = pr.peak_hint[std::size_t(h)];
-      const int p = pos_(moved);
-      if (p < 0) continue;
-      move_to_peak(p);
-      for (int q = p; q + 1 < n; ++q) pos_(state_at_(q) = state_at_(q + 1)) = q;
-      pos_(state_at_(n - 1) = moved) = n - 1;
-    }
-    int t = 0;  // length of the unchanged peak
-    while (t < copies && pos_(pr.copy_from[std::size_t(copies - 1 - t)]) == n - 1 - t) ++t;
-    const int s0 = n - t;  // old peak columns [s0, n)
-    const int r = m - t;   // rows to triangularize
+    const Suffix sx = find_suffix();
+    const int big = m + sx.transient;  // the new factor until the transient states go
+    const int r = sx.first_row;        // rows to triangularize
+    const int s0 = sx.first_position;  // old peak columns [s0, n)
+    const int t = big - r;
     const int o_old = offset();
-    const int o_new = Capacity - m;
+    const int o_new = Capacity - big;
 
     // Rows of Y, with the peak columns read off directly: their orthogonalized
     // rows are unit vectors, so U+(i, peak) is the entry of Y itself. Each row
     // carries the column interval [lo, hi) outside which it is zero: U is
     // triangular, so row s of U starts at column s, and only computed rows
     // carry noise.
-    for (int i = 0; i < r; ++i) {
+    const int built = sx.blocks > 0 ? m : r;  // copies of an unchanged peak need no row
+    for (int i = 0; i < built; ++i) {
       S* yi = y_.row(i).data();
-      for (int k = 0; k < n + nq; ++k) yi[k] = S(0);
+      const int first = i < r ? 0 : s0;
+      for (int k = first; k < n + (i < r ? nq : 0); ++k) yi[k] = S(0);
       int lo = s0;
       if (i < c) {
         for (int old = 0; old < pr.old_size; ++old) {
@@ -140,7 +137,9 @@ class UdCovariance {
           const S* us = u_.row(o_old + s).data() + o_old;
           for (int k = s; k < n; ++k) yi[k] += a * us[k];
         }
-        for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
+        if (i < r) {
+          for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
+        }
       } else {
         const int s = pos_(pr.copy_from[std::size_t(i - c)]);
         lo = std::min(lo, s);
@@ -149,6 +148,18 @@ class UdCovariance {
       }
       lo_(i) = lo;
       hi_(i) = lo < s0 ? s0 : 0;
+    }
+    if (sx.blocks > 0) unmix_suffix_blocks(r, m, s0, o_old);
+    // The kept rows at the top: U+ is the (unmixed) Y itself, in place (their
+    // old and new places are the same storage); copies of an unchanged peak
+    // are already there.
+    if (sx.blocks > 0) {
+      for (int i = r; i < m; ++i) {
+        const S* yi = y_.row(i).data();
+        S* ui = u_.row(o_new + i).data() + o_new;
+        for (int k = i + 1; k < big; ++k) ui[k] = yi[s0 + k - r];
+        ui[i] = S(1);
+      }
     }
     // Weights of the columns that take part in the triangularization; noise
     // columns of zero variance contribute nothing and are left out.
@@ -159,7 +170,7 @@ class UdCovariance {
       noise_column_(width - s0) = k;
       w_(width++) = pr.q(k);
     }
-    // Peak block of U+ (rows [0, r), cols [r, m)) and compaction of the rest.
+    // Peak block of U+ (rows [0, r), cols [r, big)) and compaction of the rest.
     for (int i = 0; i < r; ++i) {
       S* yi = y_.row(i).data();
       S* ui = u_.row(o_new + i).data() + o_new;
@@ -174,7 +185,11 @@ class UdCovariance {
       if (hi_(i) == 0) lo_(i) = 0;  // an all-zero row
     }
     triangularize(r, width, o_new);
-    n_ = m;
+    n_ = big;
+    if (sx.transient > 0) {
+      for (int i = 0; i < big; ++i) unused_(i) = int(i >= m);
+      n_ = marginalizer_.remove(u_, d_, big, unused_);
+    }
     return true;
   }
 
@@ -293,6 +308,165 @@ class UdCovariance {
  private:
   [[nodiscard]] int offset() const { return Capacity - n_; }
 
+  /// Step 1 of predict(): old states that no computed row uses and no row
+  /// copies are marginalized by rank-one updates of the rows below them (the
+  /// rows above stay as they are, so copies above a removed state stay at the
+  /// peak). pos_(s): where old state s is in the reduced factor, -1 once it
+  /// is gone; state_at_ the inverse; kept_(s): some row copies s.
+  void remove_unused_states() {
+    const Prediction& pr = prediction_;
+    const int c = pr.computed_rows, copies = pr.new_size - c;
+    for (int s = 0; s < n_; ++s) kept_(s) = 0;
+    for (int i = 0; i < copies; ++i) kept_(pr.copy_from[std::size_t(i)]) = 1;
+    for (int s = 0; s < n_; ++s) {
+      unused_(s) = 1 - kept_(s);
+      for (int i = 0; i < c && unused_(s); ++i) unused_(s) = int(pr.phi(i, s) == S(0));
+    }
+    for (int s = 0, kept = 0; s < n_; ++s) pos_(s) = unused_(s) ? -1 : kept++;
+    n_ = marginalizer_.remove(u_, d_, n_, unused_);
+    for (int s = 0; s < pr.old_size; ++s) {
+      if (pos_(s) >= 0) state_at_(pos_(s)) = s;
+    }
+  }
+
+  /// Step 2: the old states named by the hint go to the peak, in order.
+  /// Those no row copies are the transient states of step 3.
+  void apply_peak_hint() {
+    const Prediction& pr = prediction_;
+    const int n = n_;
+    for (int s = 0; s < pr.old_size; ++s) hinted_(s) = 0;
+    for (int h = 0; h < pr.peak_hint_count; ++h) {
+      const int moved = pr.peak_hint[std::size_t(h)];
+      hinted_(moved) = 1;
+      const int p = pos_(moved);
+      if (p < 0) continue;
+      move_to_peak(p);
+      for (int q = p; q + 1 < n; ++q) pos_(state_at_(q) = state_at_(q + 1)) = q;
+      pos_(state_at_(n - 1) = moved) = n - 1;
+    }
+  }
+
+  /// The rows at the top of the new factor that are not triangularized:
+  /// rows [first_row, new_size) onto old places [first_position, n - transient),
+  /// then `transient` old states at the peak, hinted there, that no row keeps.
+  struct Suffix {
+    int first_row = 0;
+    int first_position = 0;
+    int transient = 0;
+    int blocks = 0;  ///< groups of three mixed rows among them
+  };
+
+  /// Step 3: scans the new rows from the last down. A copy of the old state at
+  /// the expected place extends the suffix; so do three noise-free computed
+  /// rows whose states are the expected old triple (with a well-conditioned
+  /// 3 x 3 block) and states above it. Without such a group the plain rule
+  /// applies: copies of the unchanged old peak, no transient states.
+  Suffix find_suffix() const {
+    const Prediction& pr = prediction_;
+    const int n = n_, m = pr.new_size, c = pr.computed_rows;
+    Suffix plain;
+    int t = 0;
+    while (t < m - c && pos_(pr.copy_from[std::size_t(m - c - 1 - t)]) == n - 1 - t) ++t;
+    plain.first_row = m - t;
+    plain.first_position = n - t;
+    Suffix sx;
+    while (sx.transient < n && hinted_(state_at_(n - 1 - sx.transient)) &&
+           !kept_(state_at_(n - 1 - sx.transient))) {
+      ++sx.transient;
+    }
+    if (m + sx.transient > Capacity) return plain;
+    int i = m - 1, e = n - sx.transient - 1;
+    for (;;) {
+      if (i >= c && e >= 0 && pos_(pr.copy_from[std::size_t(i - c)]) == e) {
+        --i;
+        --e;
+      } else if (i < c && i >= 2 && e >= 2 && mixes_one_triple(i - 2, e - 2)) {
+        i -= 3;
+        e -= 3;
+        ++sx.blocks;
+      } else {
+        break;
+      }
+    }
+    if (sx.blocks == 0) return plain;
+    sx.first_row = i + 1;
+    sx.first_position = e + 1;
+    return sx;
+  }
+
+  /// Rows [row0, row0 + 3) are noise free, use old states at places >= pos0
+  /// only, and their block on the places [pos0, pos0 + 3) is invertible.
+  bool mixes_one_triple(int row0, int pos0) const {
+    const Prediction& pr = prediction_;
+    Eigen::Matrix<S, 3, 3> b;
+    for (int a = 0; a < 3; ++a) {
+      for (int k = 0; k < pr.noise_count; ++k) {
+        if (pr.g(row0 + a, k) != S(0) && pr.q(k) != S(0)) return false;
+      }
+      for (int old = 0; old < pr.old_size; ++old) {
+        if (pr.phi(row0 + a, old) != S(0) && pos_(old) < pos0) return false;
+      }
+      for (int k = 0; k < 3; ++k) b(a, k) = pr.phi(row0 + a, state_at_(pos0 + k));
+    }
+    const S scale = b.cwiseAbs().maxCoeff();
+    if (!(scale > S(0)) || !(std::abs(b.determinant()) > kMinBlockDeterminant * scale * scale * scale)) {
+      return false;
+    }
+    return b.norm() * b.inverse().norm() <= kMaxBlockCondition;  // Frobenius, >= the 2-norm condition
+  }
+
+  /// Rows [r, m) of y_ (columns from s0) are block upper triangular: copies
+  /// (1 x 1, unit) and triples with an invertible 3 x 3 block B. With
+  /// Bd = blockdiag(B) and B D_B B^T = W Dt W^T, Y D Y^T = (Y Bd^-1 W) Dt (.)^T:
+  /// every row below a triple (those to triangularize included) gets, in the
+  /// triple's columns, its coefficients on the triple's pivots V = W^-1 B,
+  /// which a 3-row weighted Gram-Schmidt of B gives together with W and Dt:
+  /// c_j = (y D_B V_j^T) / Dt_j (y B^-1 W without an inverse); the triple's
+  /// own block becomes W and its D becomes Dt. O(n^2) in all.
+  void unmix_suffix_blocks(int r, int m, int s0, int o_old) {
+    const Prediction& pr = prediction_;
+    const int c = pr.computed_rows;
+    constexpr S kTiny = std::numeric_limits<S>::min();
+    int i = m - 1, e = s0 + (m - r) - 1;  // the suffix from the top, rows and places in step
+    while (i >= r) {
+      if (i >= c && pos_(pr.copy_from[std::size_t(i - c)]) == e) {
+        --i;
+        --e;
+        continue;
+      }
+      const int row0 = i - 2, pos0 = e - 2;
+      const Eigen::Matrix<S, 3, 1> db = d_.template segment<3>(o_old + pos0);
+      Eigen::Matrix<S, 3, 3> v, w = Eigen::Matrix<S, 3, 3>::Identity();
+      Eigen::Matrix<S, 3, 1> dt, inv;
+      for (int j = 2; j >= 0; --j) {
+        for (int k = 0; k < 3; ++k) v(j, k) = y_(row0 + j, pos0 + k);
+        const S before = v.row(j).cwiseProduct(db.transpose()).dot(v.row(j));
+        for (int l = 2; l > j; --l) {
+          w(j, l) = v.row(j).cwiseProduct(db.transpose()).dot(v.row(l)) * inv(l);
+          v.row(j) -= w(j, l) * v.row(l);
+        }
+        dt(j) = v.row(j).cwiseProduct(db.transpose()).dot(v.row(j));
+        // A pivot that cancels to rounding noise is zero: 1 / noise would
+        // scale noise into the coefficients.
+        inv(j) = dt(j) > kTiny && dt(j) > kCancelled * before ? S(1) / dt(j) : S(0);
+      }
+      const Eigen::Matrix<S, 3, 3> to_coef = db.asDiagonal() * v.transpose() * inv.asDiagonal();
+      for (int k = 0; k < row0; ++k) {
+        S* yk = y_.row(k).data() + pos0;
+        const Eigen::Matrix<S, 1, 3> coef = Eigen::Matrix<S, 1, 3>(yk[0], yk[1], yk[2]) * to_coef;
+        yk[0] = coef(0);
+        yk[1] = coef(1);
+        yk[2] = coef(2);
+      }
+      for (int a = 0; a < 3; ++a) {
+        for (int k = 0; k < 3; ++k) y_(row0 + a, pos0 + k) = w(a, k);
+        d_(o_old + pos0 + a) = inv(a) > S(0) ? dt(a) : S(0);
+      }
+      i -= 3;
+      e -= 3;
+    }
+  }
+
   /// Moves logical state p of the current factor to the last index (the
   /// peak), the states after it one up, as the adjacent swaps (p, p+1), ...,
   /// (n-2, n-1). A swap of x_i (row [1, a, t_i], d1) below x_{i+1} ([1, t_{i+1}],
@@ -305,15 +479,20 @@ class UdCovariance {
     const int n = n_, o = offset();
     if (p < 0 || p >= n - 1) return;
     S dm = d_(o + p);
+    S variance = dm;  // of the moved state
+    for (int l = p + 1; l < n; ++l) variance += u_(o + p, o + l) * u_(o + p, o + l) * d_(o + l);
     for (int i = p; i + 1 < n; ++i) {
       const S a = u_(o + p, o + i + 1), d2 = d_(o + i + 1);
       const S d2n = dm + a * a * d2;
-      const bool zero = !(d2n > S(0));  // then dm = 0 and a^2 d2 = 0
+      // Zero, or rounding noise of the moved state's variance (a noise
+      // coupling of a state with no variance of its own): then a = 0, and
+      // b = 1 / a would fill the factor with huge entries of tiny weight.
+      const bool zero = !(d2n > kCancelled * variance);
       swap_a_(i) = a;
       swap_b_(i) = zero ? S(0) : a * d2 / d2n;
       swap_c_(i) = zero ? S(1) : dm / d2n;
       newd_(i) = zero ? d2 : dm * d2 / d2n;
-      dm = d2n;
+      dm = zero ? S(0) : d2n;
     }
     // Column by column, all rows at once: the rows' chains are independent,
     // so they overlap instead of waiting on one multiply-add after the other.
@@ -385,12 +564,21 @@ class UdCovariance {
     auto dot_with_pivot = [&](int i) {
       return gs::dot(y_.row(i).data(), wy, std::max(lo_(i), plo), std::min(hi_(i), phi));
     };
+    // Each row's weighted norm before orthogonalization: a pivot that cancels
+    // below kCancelled of it is rounding noise (a dependent row) and is zero,
+    // or its U+ column would be noise divided by noise.
+    for (int i = 0; i < r; ++i) {
+      const S* yi = y_.row(i).data();
+      S acc = S(0);
+      for (int k = lo_(i); k < hi_(i); ++k) acc += w_(k) * yi[k] * yi[k];
+      norm0_(i) = acc;
+    }
     int j = r - 1;
     S dj = load_pivot(j);
     for (int i = 0; i < j; ++i) coef_(i) = dot_with_pivot(i);
     for (;;) {
       // Column j of U+ (coef_ turns from dot products into U+(i, j)) and D+(j).
-      const bool degenerate = !(dj > std::numeric_limits<S>::min());
+      const bool degenerate = !(dj > std::numeric_limits<S>::min()) || dj <= kCancelled * norm0_(j);
       const S inv = degenerate ? S(0) : S(1) / dj;
       d_(o + j) = degenerate ? S(0) : dj;
       u_(o + j, o + j) = S(1);
@@ -440,8 +628,11 @@ class UdCovariance {
   Eigen::Matrix<int, MaxNoise, 1> noise_column_;
   Eigen::Matrix<int, Capacity, 1> lo_, hi_;  ///< nonzero column interval of each row of y_
   Eigen::Matrix<S, Capacity, 1> coef_;       ///< dot products with the pivot, then U+(i, pivot)
+  Eigen::Matrix<S, Capacity, 1> norm0_;      ///< weighted norm of each row of y_ before triangularization
   Eigen::Matrix<int, Capacity, 1> pos_, state_at_;  ///< old state <-> place after peak hints
   Eigen::Matrix<int, Capacity, 1> unused_;  ///< old states no row of the prediction uses
+  Eigen::Matrix<int, Capacity, 1> kept_;    ///< old states a row copies
+  Eigen::Matrix<int, Capacity, 1> hinted_;  ///< old states the peak hint names
   UdMarginalizer<S, Capacity> marginalizer_;
   Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_, xs_;  ///< move_to_peak scratch
   Eigen::Matrix<S, Capacity, 1> f_, v_, k_;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,8 +21,8 @@ namespace navbox::math {
 template <typename S, int Capacity>
 class UdMarginalizer {
  public:
-  /// Relative size below which a coupling is rounding noise.
-  static constexpr S kNoise = S(64) * std::numeric_limits<S>::epsilon();
+  /// Share of a state's variance below which its pivot is rounding noise.
+  static constexpr S kCancelled = S(8) * std::numeric_limits<S>::epsilon();
   using Factor = Eigen::Matrix<S, Capacity, Capacity, Eigen::RowMajor>;
   using Diagonal = Eigen::Matrix<S, Capacity, 1>;
 
@@ -46,26 +47,29 @@ class UdMarginalizer {
     const int o = Capacity - n;
     S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
     S c = d(o + k);
-    for (int i = 0; i < k; ++i) {
-      a_(i) = base[std::ptrdiff_t(i) * Capacity + k];
-      size_(i) = std::abs(a_(i));  // of the terms that make up a_i: its rounding error is ~eps * size
-    }
+    for (int i = 0; i < k; ++i) a_(i) = base[std::ptrdiff_t(i) * Capacity + k];
     for (int j = k - 1; j >= 0 && c > S(0); --j) {
       const S p = a_(j);
       S& dj = d(o + j);
       const S dbar = dj + c * p * p;
-      // A coupling that is rounding noise (zero in exact arithmetic) must not
-      // pour the whole remaining update into a state of zero variance, as 1/p would.
-      if (std::abs(p) <= kNoise * size_(j) || !(dbar > S(0))) continue;
+      if (!(dbar > S(0))) continue;
+      if (dj < c * p * p) {
+        // The pivot is mostly the removed state's: if it is rounding noise
+        // next to state j's whole variance (j is a copy or a combination of
+        // the states above; p is zero in exact arithmetic) it is dropped, or
+        // it would become a column a / p of huge entries.
+        const S* row = base + std::ptrdiff_t(j) * Capacity;
+        S variance = dbar;
+        for (int l = j + 1; l < n; ++l) variance += row[l] * row[l] * d(o + l);
+        if (dbar <= kCancelled * variance) continue;
+      }
       const S b = c * p / dbar;
       c *= dj / dbar;
       dj = dbar;
       S* col = base + j;
       for (int i = 0; i < j; ++i) {
         S& uij = col[std::ptrdiff_t(i) * Capacity];
-        const S t = p * uij;
-        a_(i) -= t;
-        size_(i) += std::abs(t);
+        a_(i) -= p * uij;
         uij += b * a_(i);
       }
     }
@@ -93,7 +97,7 @@ class UdMarginalizer {
   }
 
   Eigen::Matrix<int, Capacity, 1> place_;
-  Eigen::Matrix<S, Capacity, 1> a_, size_;
+  Eigen::Matrix<S, Capacity, 1> a_;
 };
 
 }  // namespace navbox::math

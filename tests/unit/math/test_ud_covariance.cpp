@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <vector>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <limits>
 #include <memory>
 #include <type_traits>
@@ -64,7 +66,8 @@ class UdCovarianceTest : public ::testing::Test {
     delta_ref.setZero();
   }
 
-  Rng rng{1234};
+  // NAVBOX_TEST_SEED draws other random cases (stress runs); 1234 by default.
+  Rng rng{std::getenv("NAVBOX_TEST_SEED") ? std::stoull(std::getenv("NAVBOX_TEST_SEED")) : 1234U};
   std::unique_ptr<Ud<S>> ud = std::make_unique<Ud<S>>();
   std::unique_ptr<Ref> ref = std::make_unique<Ref>();
   Eigen::Matrix<S, kCapacity, 1> delta_ud = Eigen::Matrix<S, kCapacity, 1>::Zero();
@@ -290,6 +293,57 @@ TYPED_TEST(UdCovarianceTest, ReferenceSwitch) {
     const int to = uniform_int(this->rng, 0, trial);
     this->predict(reference_switch(this->rng, n, to));
     EXPECT_LT(this->err(), this->kTol) << "n=" << n << " new reference " << to;
+  }
+}
+
+// A switch-like prediction whose rows at the top are not triangularized:
+// copies of the newest slots at the top, below them each other slot as two
+// noise-free triples B x_i + C x_ref (B random and invertible, or singular
+// for one triple, which must then be triangularized), the reference hinted to
+// the peak and marginalized, the main state computed with noise; singular
+// factors included.
+TYPED_TEST(UdCovarianceTest, MixedTriplesBelowThePeak) {
+  for (int trial = 0; trial < 24; ++trial) {
+    const int slots = trial < 4 ? 14 : uniform_int(this->rng, 2, 14);
+    const int n = slot_index(slots);
+    this->init(trial % 3 == 2 ? random_singular_psd(this->rng, n, 4, 3) : random_psd(this->rng, n));
+    const int reference = uniform_int(this->rng, 0, slots - 1);
+    const int copied = uniform_int(this->rng, 0, slots - 1);  // of the other slots, the last ones
+    const int singular_triple = trial % 4 == 1 ? uniform_int(this->rng, 0, 2 * slots) : -1;
+    std::vector<int> others;
+    for (int k = 0; k < slots; ++k) {
+      if (k != reference) others.push_back(k);
+    }
+    const int mixed = int(others.size()) - std::min(copied, int(others.size()));
+    PredictionSpec spec;
+    spec.old_size = n;
+    spec.new_size = n - kSlot;
+    spec.phi = Eigen::MatrixXd::Zero(kMain + kSlot * mixed, n);
+    spec.phi.topLeftCorner(kMain, kMain) = random_transition(this->rng);
+    spec.phi.block(0, slot_index(reference), kMain, kSlot) = 0.3 * randn(this->rng, kMain, kSlot);
+    spec.g = Eigen::MatrixXd::Zero(spec.phi.rows(), kMain);
+    spec.g.topRows(kMain) = randn(this->rng, kMain, kMain);
+    spec.q = random_q(this->rng, kMain, 1e-3);
+    int triple = 0;
+    for (int j = 0; j < mixed; ++j) {
+      const int row = kMain + kSlot * j, col = slot_index(others[std::size_t(j)]);
+      for (int h = 0; h < 2; ++h, ++triple) {
+        Eigen::MatrixXd b = Eigen::MatrixXd::Identity(3, 3) + 0.5 * randn(this->rng, 3, 3);
+        if (triple == singular_triple) b.row(2) = b.row(0) + b.row(1);
+        spec.phi.block(row + 3 * h, col + 3 * h, 3, 3) = b;
+        spec.phi.block(row + 3 * h, slot_index(reference), 3, kSlot) = 0.3 * randn(this->rng, 3, kSlot);
+      }
+    }
+    for (int j = mixed; j < int(others.size()); ++j) {
+      for (int a = 0; a < kSlot; ++a) spec.copy_from.push_back(slot_index(others[std::size_t(j)]) + a);
+    }
+    for (int a = 0; a < kSlot; ++a) spec.peak_hint.push_back(slot_index(reference) + a);
+    this->predict(spec);
+    EXPECT_LT(this->err(), this->kTol) << "trial " << trial << " n=" << n << " reference " << reference
+                                       << " copied " << copied << " singular " << singular_triple;
+    EXPECT_TRUE(this->ud->valid());
+    this->predict(random_propagation(this->rng, n - kSlot));
+    EXPECT_LT(this->err(), this->kTol) << "trial " << trial << " after a propagation";
   }
 }
 
