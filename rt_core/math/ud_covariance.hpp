@@ -40,7 +40,7 @@ class UdCovariance {
   /// does not, so worse-conditioned triples are triangularized.
   static constexpr S kMaxBlockCondition = S(30);
   /// A pivot below this share of what it started from is rounding noise.
-  static constexpr S kCancelled = S(8) * std::numeric_limits<S>::epsilon();
+  static constexpr S kCancelled = UdMarginalizer<S, Capacity>::kCancelled;
 
   UdCovariance() {
     u_.setZero();
@@ -149,11 +149,11 @@ class UdCovariance {
       lo_(i) = lo;
       hi_(i) = lo < s0 ? s0 : 0;
     }
-    if (sx.blocks > 0) unmix_suffix_blocks(r, m, s0, o_old);
     // The kept rows at the top: U+ is the (unmixed) Y itself, in place (their
     // old and new places are the same storage); copies of an unchanged peak
     // are already there.
     if (sx.blocks > 0) {
+      unmix_suffix_blocks(r, m, s0, o_old);
       for (int i = r; i < m; ++i) {
         const S* yi = y_.row(i).data();
         S* ui = u_.row(o_new + i).data() + o_new;
