@@ -32,9 +32,6 @@ class UdCovariance {
   static constexpr int kCapacity = Capacity;
   static constexpr int kMaxNoise = MaxNoise;
   static constexpr int kMaxMeasurement = 6;  ///< rows of one vector measurement
-  /// |det| of a mixed triple's block, relative to its largest entry cubed,
-  /// below which it is triangularized instead of unmixed.
-  static constexpr S kMinBlockDeterminant = S(1e-3);
   /// Largest condition number (Frobenius; 3 for a rotation) of a triple's
   /// block that is unmixed: the unmixing divides by it, the triangularization
   /// does not, so worse-conditioned triples are triangularized.
@@ -395,7 +392,7 @@ class UdCovariance {
   }
 
   /// Rows [row0, row0 + 3) are noise free, use old states at places >= pos0
-  /// only, and their block on the places [pos0, pos0 + 3) is invertible.
+  /// only, and their block on the places [pos0, pos0 + 3) is well conditioned.
   bool mixes_one_triple(int row0, int pos0) const {
     const Prediction& pr = prediction_;
     Eigen::Matrix<S, 3, 3> b;
@@ -408,10 +405,9 @@ class UdCovariance {
       }
       for (int k = 0; k < 3; ++k) b(a, k) = pr.phi(row0 + a, state_at_(pos0 + k));
     }
-    const S scale = b.cwiseAbs().maxCoeff();
-    if (!(scale > S(0)) || !(std::abs(b.determinant()) > kMinBlockDeterminant * scale * scale * scale)) {
-      return false;
-    }
+    // A condition number <= kMaxBlockCondition also keeps |det| above
+    // 1e-3 of the largest entry cubed; det != 0 only guards the inverse.
+    if (b.determinant() == S(0)) return false;
     return b.norm() * b.inverse().norm() <= kMaxBlockCondition;  // Frobenius, >= the 2-norm condition
   }
 
