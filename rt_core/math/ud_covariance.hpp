@@ -3,7 +3,9 @@
 // active size at run time. No operation forms P, no operation allocates.
 //
 // Storage keeps the active factor in the bottom-right corner of the fixed
-// arrays (logical index i lives at physical index Capacity - n + i). The last
+// arrays (logical index i lives at physical index Capacity - n + i), column
+// major: the column walks of Bierman's update, the rank-one updates and the
+// moves to the peak are contiguous. The last
 // logical rows are the peak of the triangle; copied rows of a generalized
 // prediction that form the old peak stay where they are in memory and are not
 // re-triangularized, so propagation and cloning cost time linear in the number
@@ -131,8 +133,8 @@ class UdCovariance {
           if (a == S(0)) continue;
           const int s = pos_(old);
           lo = std::min(lo, s);
-          const S* us = u_.row(o_old + s).data() + o_old;
-          for (int k = s; k < n; ++k) yi[k] += a * us[k];
+          const S* us = &u_(o_old + s, o_old);  // row s, stride Capacity
+          for (int k = s; k < n; ++k) yi[k] += a * us[std::ptrdiff_t(k) * Capacity];
         }
         if (i < r) {
           for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
@@ -140,8 +142,8 @@ class UdCovariance {
       } else {
         const int s = pos_(pr.copy_from[std::size_t(i - c)]);
         lo = std::min(lo, s);
-        const S* us = u_.row(o_old + s).data() + o_old;
-        for (int k = s; k < n; ++k) yi[k] = us[k];
+        const S* us = &u_(o_old + s, o_old);
+        for (int k = s; k < n; ++k) yi[k] = us[std::ptrdiff_t(k) * Capacity];
       }
       lo_(i) = lo;
       hi_(i) = lo < s0 ? s0 : 0;
@@ -153,9 +155,8 @@ class UdCovariance {
       unmix_suffix_blocks(r, m, s0, o_old);
       for (int i = r; i < m; ++i) {
         const S* yi = y_.row(i).data();
-        S* ui = u_.row(o_new + i).data() + o_new;
-        for (int k = i + 1; k < big; ++k) ui[k] = yi[s0 + k - r];
-        ui[i] = S(1);
+        for (int k = i + 1; k < big; ++k) u_(o_new + i, o_new + k) = yi[s0 + k - r];
+        u_(o_new + i, o_new + i) = S(1);
       }
     }
     // Weights of the columns that take part in the triangularization; noise
@@ -170,8 +171,7 @@ class UdCovariance {
     // Peak block of U+ (rows [0, r), cols [r, big)) and compaction of the rest.
     for (int i = 0; i < r; ++i) {
       S* yi = y_.row(i).data();
-      S* ui = u_.row(o_new + i).data() + o_new;
-      for (int k = 0; k < t; ++k) ui[r + k] = yi[s0 + k];
+      for (int k = 0; k < t; ++k) u_(o_new + i, o_new + r + k) = yi[s0 + k];
       for (int k = s0; k < width; ++k) {
         yi[k] = yi[n + noise_column_(k - s0)];
         if (yi[k] != S(0)) {
@@ -197,15 +197,15 @@ class UdCovariance {
   bool scalar_update(const S* h, S innovation, S r, S* delta) {
     const int n = n_;
     const int o = offset();
-    // f = U^T h, row by row of U (contiguous), skipping the zeros of h
-    // (measurement rows touch a few states).
+    // f = U^T h, row by row of U, skipping the zeros of h (measurement rows
+    // touch a few states).
     f_.head(n).setZero();
     for (int i = 0; i < n; ++i) {
       const S hi = h[i];
       if (hi == S(0)) continue;
       f_(i) += hi;
-      const S* ui = u_.row(o + i).data() + o;
-      for (int j = i + 1; j < n; ++j) f_(j) += hi * ui[j];
+      const S* ui = &u_(o + i, o);  // stride Capacity
+      for (int j = i + 1; j < n; ++j) f_(j) += hi * ui[std::ptrdiff_t(j) * Capacity];
     }
     S alpha = r;
     for (int j = 0; j < n; ++j) {
@@ -227,12 +227,12 @@ class UdCovariance {
       // column j of U stays; alpha == 0 too only where d_j is already 0.
       const S lambda = beta > S(0) ? -fj / beta : S(0);
       if (alpha > S(0)) d_(o + j) *= beta / alpha;
-      S* col = &u_(o, o + j);  // column j, stride Capacity (row-major)
+      S* __restrict col = &u_(o, o + j);  // column j, contiguous
+      S* __restrict kg = k_.data();
       for (int i = 0; i < j; ++i) {
-        S& uij = col[std::ptrdiff_t(i) * Capacity];
-        const S old = uij;
-        uij = old + k_(i) * lambda;
-        k_(i) += old * vj;
+        const S old = col[i];
+        col[i] = old + kg[i] * lambda;
+        kg[i] += old * vj;
       }
       k_(j) = vj;
     }
@@ -253,8 +253,8 @@ class UdCovariance {
       for (int s = 0; s < n; ++s) {
         const S hs = h(a, s);
         if (hs == S(0)) continue;
-        const S* us = u_.row(o + s).data() + o;
-        for (int k = s; k < n; ++k) hu_(a, k) += hs * us[k];
+        const S* us = &u_(o + s, o);  // stride Capacity
+        for (int k = s; k < n; ++k) hu_(a, k) += hs * us[std::ptrdiff_t(k) * Capacity];
       }
     }
     for (int a = 0; a < m; ++a) {
@@ -295,9 +295,9 @@ class UdCovariance {
   /// D >= 0 and every entry finite: the factor represents a valid PSD matrix.
   [[nodiscard]] bool valid() const {
     const int o = offset();
-    for (int i = 0; i < n_; ++i) {
-      if (!(d_(o + i) >= S(0)) || !std::isfinite(double(d_(o + i)))) return false;
-      if (!u_.row(o + i).segment(o + i, n_ - i).allFinite()) return false;
+    for (int j = 0; j < n_; ++j) {
+      if (!(d_(o + j) >= S(0)) || !std::isfinite(double(d_(o + j)))) return false;
+      if (!u_.col(o + j).segment(o, j + 1).allFinite()) return false;
     }
     return true;
   }
@@ -490,37 +490,39 @@ class UdCovariance {
       newd_(i) = zero ? d2 : dm * d2 / d2n;
       dm = zero ? S(0) : d2n;
     }
-    // Column by column, all rows at once: the rows' chains are independent,
-    // so they overlap instead of waiting on one multiply-add after the other.
-    // Rows above p stay in place; a row k below p moves up one and left one
-    // (logical (k, l) -> (k-1, l-1)) and joins at column k with x = b(k-1).
-    // Row k-1's storage is written at column i only after row k-1 itself
-    // has read it (it reads column i+1 at column i).
+    // Column by column, all rows at once (contiguous): the rows' chains are
+    // independent, so they overlap instead of waiting on one multiply-add
+    // after the other. Rows above p stay in place; a row k below p moves up
+    // one and left one (logical (k, l) -> (k-1, l-1)) and joins at column k
+    // with x = b(k-1). Column i is written only where column i+1 is read.
     S* const base = u_.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
-    auto row_ptr = [&](int k) { return base + std::ptrdiff_t(k) * Capacity; };
-    for (int k = 0; k < p; ++k) xs_(k) = row_ptr(k)[p];
+    auto column = [&](int l) { return base + std::ptrdiff_t(l) * Capacity; };
+    S* __restrict xs = xs_.data();
+    for (int k = 0; k < p; ++k) xs[k] = column(p)[k];
     for (int i = p; i + 1 < n; ++i) {
       const S a = swap_a_(i), b = swap_b_(i), c = swap_c_(i);
       if (i > p) {
-        xs_(i) = swap_b_(i - 1);
-        row_ptr(i - 1)[i - 1] = S(1);
+        xs[i] = swap_b_(i - 1);
+        column(i - 1)[i - 1] = S(1);
       }
+      S* __restrict to = column(i);
+      const S* __restrict from = column(i + 1);
       for (int k = 0; k < p; ++k) {
-        S* row = row_ptr(k);
-        const S y = row[i + 1];
-        row[i] = y - a * xs_(k);
-        xs_(k) = c * xs_(k) + b * y;
+        const S y = from[k];
+        to[k] = y - a * xs[k];
+        xs[k] = c * xs[k] + b * y;
       }
       for (int k = p + 1; k <= i; ++k) {
-        const S y = row_ptr(k)[i + 1];
-        row_ptr(k - 1)[i] = y - a * xs_(k);
-        xs_(k) = c * xs_(k) + b * y;
+        const S y = from[k];
+        to[k - 1] = y - a * xs[k];
+        xs[k] = c * xs[k] + b * y;
       }
     }
-    xs_(n - 1) = swap_b_(n - 2);
-    row_ptr(n - 2)[n - 2] = S(1);
-    for (int k = 0; k < p; ++k) row_ptr(k)[n - 1] = xs_(k);
-    for (int k = p + 1; k < n; ++k) row_ptr(k - 1)[n - 1] = xs_(k);
+    xs[n - 1] = swap_b_(n - 2);
+    column(n - 2)[n - 2] = S(1);
+    S* last = column(n - 1);
+    for (int k = 0; k < p; ++k) last[k] = xs[k];
+    for (int k = p + 1; k < n; ++k) last[k - 1] = xs[k];
     u_(o + n - 1, o + n - 1) = S(1);
     for (int i = p; i + 1 < n; ++i) d_(o + i) = newd_(i);
     d_(o + n - 1) = dm;
@@ -614,7 +616,7 @@ class UdCovariance {
   }
 
   int n_ = 0;
-  Eigen::Matrix<S, Capacity, Capacity, Eigen::RowMajor> u_;
+  Eigen::Matrix<S, Capacity, Capacity, Eigen::ColMajor> u_;
   Eigen::Matrix<S, Capacity, 1> d_;
   Prediction prediction_;
   // Scratch, owned so that no operation allocates or uses shared static storage.

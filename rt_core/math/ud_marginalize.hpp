@@ -7,8 +7,9 @@
 // factor of those rows, O(k^2) instead of the O(n^3) re-triangularization of
 // every row below k. It is numerically stable (the weight c stays >= 0).
 //
-// The factor lives in the bottom-right corner of fixed row-major storage
-// (logical i at physical Capacity - n + i), as in UdCovariance.
+// The factor lives in the bottom-right corner of fixed column-major storage
+// (logical i at physical Capacity - n + i), as in UdCovariance: the column
+// walks of the rank-one updates are contiguous.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,7 +24,7 @@ class UdMarginalizer {
  public:
   /// Share of a state's variance below which its pivot is rounding noise.
   static constexpr S kCancelled = S(8) * std::numeric_limits<S>::epsilon();
-  using Factor = Eigen::Matrix<S, Capacity, Capacity, Eigen::RowMajor>;
+  using Factor = Eigen::Matrix<S, Capacity, Capacity, Eigen::ColMajor>;
   using Diagonal = Eigen::Matrix<S, Capacity, 1>;
 
   /// Removes the states [0, n) flagged in `removed` from the factor of size n
@@ -46,10 +47,13 @@ class UdMarginalizer {
   void update_below(Factor& u, Diagonal& d, int n, int k) {
     const int o = Capacity - n;
     S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
+    auto column = [&](int j) { return base + std::ptrdiff_t(j) * Capacity; };
     S c = d(o + k);
-    for (int i = 0; i < k; ++i) a_(i) = base[std::ptrdiff_t(i) * Capacity + k];
+    S* __restrict a = a_.data();
+    const S* colk = column(k);
+    for (int i = 0; i < k; ++i) a[i] = colk[i];
     for (int j = k - 1; j >= 0 && c > S(0); --j) {
-      const S p = a_(j);
+      const S p = a[j];
       S& dj = d(o + j);
       const S dbar = dj + c * p * p;
       if (!(dbar > S(0))) continue;
@@ -58,25 +62,26 @@ class UdMarginalizer {
         // next to state j's whole variance (j is a copy or a combination of
         // the states above; p is zero in exact arithmetic) it is dropped, or
         // it would become a column a / p of huge entries.
-        const S* row = base + std::ptrdiff_t(j) * Capacity;
         S variance = dbar;
-        for (int l = j + 1; l < n; ++l) variance += row[l] * row[l] * d(o + l);
+        for (int l = j + 1; l < n; ++l) {
+          const S ujl = column(l)[j];
+          variance += ujl * ujl * d(o + l);
+        }
         if (dbar <= kCancelled * variance) continue;
       }
       const S b = c * p / dbar;
       c *= dj / dbar;
       dj = dbar;
-      S* col = base + j;
+      S* __restrict col = column(j);
       for (int i = 0; i < j; ++i) {
-        S& uij = col[std::ptrdiff_t(i) * Capacity];
-        a_(i) -= p * uij;
-        uij += b * a_(i);
+        a[i] -= p * col[i];
+        col[i] += b * a[i];
       }
     }
   }
 
   /// Kept states move to their new logical places; rows and columns only move
-  /// towards higher physical indices, so rows from the last down and columns
+  /// towards higher physical indices, so columns from the last down and rows
   /// from the last down never overwrite what is still to be read.
   template <typename Flags>
   int compact(Factor& u, Diagonal& d, int n, const Flags& removed) {
@@ -86,13 +91,13 @@ class UdMarginalizer {
       if (!removed(i)) place_(kept++) = i;
     }
     const int on = Capacity - kept;
-    for (int a = kept - 1; a >= 0; --a) {
-      const S* src = u.row(o + place_(a)).data();
-      S* dst = u.row(on + a).data();
-      for (int b = kept - 1; b > a; --b) dst[on + b] = src[o + place_(b)];
-      dst[on + a] = S(1);
-      d(on + a) = d(o + place_(a));
+    for (int b = kept - 1; b >= 0; --b) {
+      const S* src = u.col(o + place_(b)).data();
+      S* dst = u.col(on + b).data();
+      dst[on + b] = S(1);
+      for (int a = b - 1; a >= 0; --a) dst[on + a] = src[o + place_(a)];
     }
+    for (int a = kept - 1; a >= 0; --a) d(on + a) = d(o + place_(a));
     return kept;
   }
 
