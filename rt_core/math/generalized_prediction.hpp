@@ -83,10 +83,11 @@ struct GeneralizedPrediction {
     for (int h = 0; h < peak_hint_count; ++h) {
       if (peak_hint[std::size_t(h)] < 0 || peak_hint[std::size_t(h)] >= old_size) return false;
     }
+    // x * 0 is 0 for every finite x and NaN otherwise: one vectorized sum per row.
     for (int i = 0; i < computed_rows; ++i) {
-      if (!phi.row(i).head(old_size).allFinite() || !g.row(i).head(noise_count).allFinite()) {
-        return false;
-      }
+      const S z = (phi.row(i).head(old_size).array() * S(0)).sum() +
+                  (g.row(i).head(noise_count).array() * S(0)).sum();
+      if (!(z == S(0))) return false;
     }
     return true;
   }

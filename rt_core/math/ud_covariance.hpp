@@ -2,10 +2,8 @@
 // U unit upper triangular, D diagonal, capacity a compile-time constant,
 // active size at run time. No operation forms P, no operation allocates.
 //
-// Storage keeps the active factor in the bottom-right corner of the fixed
-// arrays (logical index i lives at physical index Capacity - n + i), column
-// major: the column walks of Bierman's update, the rank-one updates and the
-// moves to the peak are contiguous. The last
+// Storage (ud_factor.hpp) keeps the active factor in the bottom-right corner
+// of the fixed arrays, column major. The last
 // logical rows are the peak of the triangle; copied rows of a generalized
 // prediction that form the old peak stay where they are in memory and are not
 // re-triangularized, so propagation and cloning cost time linear in the number
@@ -19,8 +17,10 @@
 
 #include "rt_core/math/generalized_prediction.hpp"
 #include "rt_core/math/gram_schmidt_kernels.hpp"
+#include "rt_core/math/ud_factor.hpp"
 #include "rt_core/math/ud_factorize.hpp"
 #include "rt_core/math/ud_marginalize.hpp"
+#include "rt_core/math/ud_move_to_peak.hpp"
 
 namespace navbox::math {
 
@@ -39,7 +39,7 @@ class UdCovariance {
   /// does not, so worse-conditioned triples are triangularized.
   static constexpr S kMaxBlockCondition = S(30);
   /// A pivot below this share of what it started from is rounding noise.
-  static constexpr S kCancelled = UdMarginalizer<S, Capacity>::kCancelled;
+  static constexpr S kCancelled = kUdCancelled<S>;
 
   UdCovariance() {
     u_.setZero();
@@ -105,6 +105,7 @@ class UdCovariance {
     const int m = pr.new_size;
     const int c = pr.computed_rows;
     const int nq = pr.noise_count;
+    list_nonzeros();
     remove_unused_states();
     apply_peak_hint();
     const int n = n_;
@@ -128,9 +129,10 @@ class UdCovariance {
       for (int k = first; k < n + (i < r ? nq : 0); ++k) yi[k] = S(0);
       int lo = s0;
       if (i < c) {
-        for (int old = 0; old < pr.old_size; ++old) {
+        const int* nonzero = nonzero_.row(i).data();
+        for (int q = 0; q < nonzero_count_(i); ++q) {
+          const int old = nonzero[q];
           const S a = pr.phi(i, old);
-          if (a == S(0)) continue;
           const int s = pos_(old);
           lo = std::min(lo, s);
           const S* us = &u_(o_old + s, o_old);  // row s, stride Capacity
@@ -305,6 +307,22 @@ class UdCovariance {
  private:
   [[nodiscard]] int offset() const { return Capacity - n_; }
 
+  /// Step 0 of predict(): the old states every computed row of phi uses, as
+  /// a list per row (one pass over phi; the steps after it read the lists).
+  void list_nonzeros() {
+    const Prediction& pr = prediction_;
+    for (int i = 0; i < pr.computed_rows; ++i) {
+      const S* row = pr.phi.row(i).data();
+      int* list = nonzero_.row(i).data();
+      int count = 0;
+      for (int old = 0; old < pr.old_size; ++old) {  // branch free
+        list[count] = old;
+        count += int(row[old] != S(0));
+      }
+      nonzero_count_(i) = count;
+    }
+  }
+
   /// Step 1 of predict(): old states that no computed row uses and no row
   /// copies are marginalized by rank-one updates of the rows below them (the
   /// rows above stay as they are, so copies above a removed state stay at the
@@ -315,9 +333,9 @@ class UdCovariance {
     const int c = pr.computed_rows, copies = pr.new_size - c;
     for (int s = 0; s < n_; ++s) kept_(s) = 0;
     for (int i = 0; i < copies; ++i) kept_(pr.copy_from[std::size_t(i)]) = 1;
-    for (int s = 0; s < n_; ++s) {
-      unused_(s) = 1 - kept_(s);
-      for (int i = 0; i < c && unused_(s); ++i) unused_(s) = int(pr.phi(i, s) == S(0));
+    for (int s = 0; s < n_; ++s) unused_(s) = 1 - kept_(s);
+    for (int i = 0; i < c; ++i) {
+      for (int q = 0; q < nonzero_count_(i); ++q) unused_(nonzero_(i, q)) = 0;
     }
     for (int s = 0, kept = 0; s < n_; ++s) pos_(s) = unused_(s) ? -1 : kept++;
     n_ = marginalizer_.remove(u_, d_, n_, unused_);
@@ -337,7 +355,7 @@ class UdCovariance {
       hinted_(moved) = 1;
       const int p = pos_(moved);
       if (p < 0) continue;
-      move_to_peak(p);
+      mover_.move(u_, d_, n, p);
       for (int q = p; q + 1 < n; ++q) pos_(state_at_(q) = state_at_(q + 1)) = q;
       pos_(state_at_(n - 1) = moved) = n - 1;
     }
@@ -400,8 +418,8 @@ class UdCovariance {
       for (int k = 0; k < pr.noise_count; ++k) {
         if (pr.g(row0 + a, k) != S(0) && pr.q(k) != S(0)) return false;
       }
-      for (int old = 0; old < pr.old_size; ++old) {
-        if (pr.phi(row0 + a, old) != S(0) && pos_(old) < pos0) return false;
+      for (int q = 0; q < nonzero_count_(row0 + a); ++q) {
+        if (pos_(nonzero_(row0 + a, q)) < pos0) return false;
       }
       for (int k = 0; k < 3; ++k) b(a, k) = pr.phi(row0 + a, state_at_(pos0 + k));
     }
@@ -461,71 +479,6 @@ class UdCovariance {
       i -= 3;
       e -= 3;
     }
-  }
-
-  /// Moves logical state p of the current factor to the last index (the
-  /// peak), the states after it one up, as the adjacent swaps (p, p+1), ...,
-  /// (n-2, n-1). A swap of x_i (row [1, a, t_i], d1) below x_{i+1} ([1, t_{i+1}],
-  /// d2) gives d2' = d1 + a^2 d2 for x_i, d1' = d1 d2 / d2' and U(i, i+1) = b =
-  /// a d2 / d2' for x_{i+1}; the tails stay, and every row above mixes its two
-  /// columns as (c_i, c_{i+1}) -> (c_{i+1} - a c_i, (d1 / d2') c_i + b c_{i+1}).
-  /// The moved row's tail is untouched by the swaps, so all parameters come
-  /// first, then the column mixes of all rows, one column after the other.
-  void move_to_peak(int p) {
-    const int n = n_, o = offset();
-    if (p < 0 || p >= n - 1) return;
-    S dm = d_(o + p);
-    S variance = dm;  // of the moved state
-    for (int l = p + 1; l < n; ++l) variance += u_(o + p, o + l) * u_(o + p, o + l) * d_(o + l);
-    for (int i = p; i + 1 < n; ++i) {
-      const S a = u_(o + p, o + i + 1), d2 = d_(o + i + 1);
-      const S d2n = dm + a * a * d2;
-      // Zero, or rounding noise of the moved state's variance (a noise
-      // coupling of a state with no variance of its own): then a = 0, and
-      // b = 1 / a would fill the factor with huge entries of tiny weight.
-      const bool zero = !(d2n > kCancelled * variance);
-      swap_a_(i) = a;
-      swap_b_(i) = zero ? S(0) : a * d2 / d2n;
-      swap_c_(i) = zero ? S(1) : dm / d2n;
-      newd_(i) = zero ? d2 : dm * d2 / d2n;
-      dm = zero ? S(0) : d2n;
-    }
-    // Column by column, all rows at once (contiguous): the rows' chains are
-    // independent, so they overlap instead of waiting on one multiply-add
-    // after the other. Rows above p stay in place; a row k below p moves up
-    // one and left one (logical (k, l) -> (k-1, l-1)) and joins at column k
-    // with x = b(k-1). Column i is written only where column i+1 is read.
-    S* const base = u_.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
-    auto column = [&](int l) { return base + std::ptrdiff_t(l) * Capacity; };
-    S* __restrict xs = xs_.data();
-    for (int k = 0; k < p; ++k) xs[k] = column(p)[k];
-    for (int i = p; i + 1 < n; ++i) {
-      const S a = swap_a_(i), b = swap_b_(i), c = swap_c_(i);
-      if (i > p) {
-        xs[i] = swap_b_(i - 1);
-        column(i - 1)[i - 1] = S(1);
-      }
-      S* __restrict to = column(i);
-      const S* __restrict from = column(i + 1);
-      for (int k = 0; k < p; ++k) {
-        const S y = from[k];
-        to[k] = y - a * xs[k];
-        xs[k] = c * xs[k] + b * y;
-      }
-      for (int k = p + 1; k <= i; ++k) {
-        const S y = from[k];
-        to[k - 1] = y - a * xs[k];
-        xs[k] = c * xs[k] + b * y;
-      }
-    }
-    xs[n - 1] = swap_b_(n - 2);
-    column(n - 2)[n - 2] = S(1);
-    S* last = column(n - 1);
-    for (int k = 0; k < p; ++k) last[k] = xs[k];
-    for (int k = p + 1; k < n; ++k) last[k - 1] = xs[k];
-    u_(o + n - 1, o + n - 1) = S(1);
-    for (int i = p; i + 1 < n; ++i) d_(o + i) = newd_(i);
-    d_(o + n - 1) = dm;
   }
 
   /// Widens row i's nonzero interval [lo, hi) by [begin, end).
@@ -616,8 +569,8 @@ class UdCovariance {
   }
 
   int n_ = 0;
-  Eigen::Matrix<S, Capacity, Capacity, Eigen::ColMajor> u_;
-  Eigen::Matrix<S, Capacity, 1> d_;
+  UdFactor<S, Capacity> u_;
+  UdDiagonal<S, Capacity> d_;
   Prediction prediction_;
   // Scratch, owned so that no operation allocates or uses shared static storage.
   Eigen::Matrix<S, Capacity, Capacity + MaxNoise, Eigen::RowMajor> y_;
@@ -628,11 +581,13 @@ class UdCovariance {
   Eigen::Matrix<S, Capacity, 1> coef_;       ///< dot products with the pivot, then U+(i, pivot)
   Eigen::Matrix<S, Capacity, 1> norm0_;      ///< weighted norm of each row of y_ before triangularization
   Eigen::Matrix<int, Capacity, 1> pos_, state_at_;  ///< old state <-> place after peak hints
+  Eigen::Matrix<int, Capacity, Capacity, Eigen::RowMajor> nonzero_;  ///< old states of each computed row
+  Eigen::Matrix<int, Capacity, 1> nonzero_count_;
   Eigen::Matrix<int, Capacity, 1> unused_;  ///< old states no row of the prediction uses
   Eigen::Matrix<int, Capacity, 1> kept_;    ///< old states a row copies
   Eigen::Matrix<int, Capacity, 1> hinted_;  ///< old states the peak hint names
   UdMarginalizer<S, Capacity> marginalizer_;
-  Eigen::Matrix<S, Capacity, 1> swap_a_, swap_b_, swap_c_, newd_, xs_;  ///< move_to_peak scratch
+  UdPeakMover<S, Capacity> mover_;
   Eigen::Matrix<S, Capacity, 1> f_, v_, k_;
   mutable Eigen::Matrix<S, kMaxMeasurement, Capacity, Eigen::RowMajor> hu_;
   mutable Eigen::Matrix<S, Capacity, 1> hud_;

@@ -7,25 +7,20 @@
 // factor of those rows, O(k^2) instead of the O(n^3) re-triangularization of
 // every row below k. It is numerically stable (the weight c stays >= 0).
 //
-// The factor lives in the bottom-right corner of fixed column-major storage
-// (logical i at physical Capacity - n + i), as in UdCovariance: the column
-// walks of the rank-one updates are contiguous.
+// Storage as in ud_factor.hpp: the column walks are contiguous.
 #pragma once
 
 #include <Eigen/Core>
-#include <algorithm>
-#include <cmath>
-#include <limits>
+
+#include "rt_core/math/ud_factor.hpp"
 
 namespace navbox::math {
 
 template <typename S, int Capacity>
 class UdMarginalizer {
  public:
-  /// Share of a state's variance below which its pivot is rounding noise.
-  static constexpr S kCancelled = S(8) * std::numeric_limits<S>::epsilon();
-  using Factor = Eigen::Matrix<S, Capacity, Capacity, Eigen::ColMajor>;
-  using Diagonal = Eigen::Matrix<S, Capacity, 1>;
+  using Factor = UdFactor<S, Capacity>;
+  using Diagonal = UdDiagonal<S, Capacity>;
 
   /// Removes the states [0, n) flagged in `removed` from the factor of size n
   /// and compacts the rest into the corner in order. Returns the new size.
@@ -67,7 +62,7 @@ class UdMarginalizer {
           const S ujl = column(l)[j];
           variance += ujl * ujl * d(o + l);
         }
-        if (dbar <= kCancelled * variance) continue;
+        if (dbar <= kUdCancelled<S> * variance) continue;
       }
       const S b = c * p / dbar;
       c *= dj / dbar;
