@@ -29,7 +29,7 @@ class UdMarginalizer {
     bool any = false;
     for (int k = n - 1; k >= 0; --k) {  // the last first: the rows above k are final
       if (!removed(k)) continue;
-      update_below(u, d, n, k);
+      update_below(u, d, n, k, removed);
       any = true;
     }
     return any ? compact(u, d, n, removed) : n;
@@ -38,8 +38,10 @@ class UdMarginalizer {
  private:
   /// U D U^T += d_k a a^T over the rows below k, a = U(0..k-1, k), column by
   /// column from k - 1 down (Agee-Turner); each column's rows are
-  /// independent, so they overlap.
-  void update_below(Factor& u, Diagonal& d, int n, int k) {
+  /// independent, so they overlap. Columns k and above of removed states are
+  /// stale until the compaction.
+  template <typename Flags>
+  void update_below(Factor& u, Diagonal& d, int n, int k, const Flags& removed) {
     const int o = Capacity - n;
     S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
     auto column = [&](int j) { return base + std::ptrdiff_t(j) * Capacity; };
@@ -59,6 +61,7 @@ class UdMarginalizer {
         // it would become a column a / p of huge entries.
         S variance = dbar;
         for (int l = j + 1; l < n; ++l) {
+          if (l >= k && removed(l)) continue;
           const S ujl = column(l)[j];
           variance += ujl * ujl * d(o + l);
         }
