@@ -3,11 +3,11 @@
 // active size at run time. No operation forms P, no operation allocates.
 //
 // Storage (ud_factor.hpp) keeps the active factor in the bottom-right corner
-// of the fixed arrays, column major. The last
-// logical rows are the peak of the triangle; copied rows of a generalized
-// prediction that form the old peak stay where they are in memory and are not
-// re-triangularized, so propagation and cloning cost time linear in the number
-// of clones and reference frames held above the main state.
+// of the fixed arrays, column major. The last logical rows are the peak of the
+// triangle; copied rows of a generalized prediction that form the old peak stay
+// where they are in memory and are not re-triangularized, so propagation and
+// cloning cost time linear in the number of clones and reference frames held
+// above the main state.
 #pragma once
 
 #include <Eigen/Core>
