@@ -38,8 +38,6 @@ class UdCovariance {
   /// block that is unmixed: the unmixing divides by it, the triangularization
   /// does not, so worse-conditioned triples are triangularized.
   static constexpr S kMaxBlockCondition = S(30);
-  /// A pivot below this share of what it started from is rounding noise.
-  static constexpr S kCancelled = kUdCancelled<S>;
 
   UdCovariance() {
     u_.setZero();
@@ -135,8 +133,7 @@ class UdCovariance {
           const S a = pr.phi(i, old);
           const int s = pos_(old);
           lo = std::min(lo, s);
-          const S* us = &u_(o_old + s, o_old);  // row s, stride Capacity
-          for (int k = s; k < n; ++k) yi[k] += a * us[std::ptrdiff_t(k) * Capacity];
+          for (int k = s; k < n; ++k) yi[k] += a * u_(o_old + s, o_old + k);  // a row: strided
         }
         if (i < r) {
           for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
@@ -144,8 +141,7 @@ class UdCovariance {
       } else {
         const int s = pos_(pr.copy_from[std::size_t(i - c)]);
         lo = std::min(lo, s);
-        const S* us = &u_(o_old + s, o_old);
-        for (int k = s; k < n; ++k) yi[k] = us[std::ptrdiff_t(k) * Capacity];
+        for (int k = s; k < n; ++k) yi[k] = u_(o_old + s, o_old + k);
       }
       lo_(i) = lo;
       hi_(i) = lo < s0 ? s0 : 0;
@@ -206,8 +202,7 @@ class UdCovariance {
       const S hi = h[i];
       if (hi == S(0)) continue;
       f_(i) += hi;
-      const S* ui = &u_(o + i, o);  // stride Capacity
-      for (int j = i + 1; j < n; ++j) f_(j) += hi * ui[std::ptrdiff_t(j) * Capacity];
+      for (int j = i + 1; j < n; ++j) f_(j) += hi * u_(o + i, o + j);
     }
     S alpha = r;
     for (int j = 0; j < n; ++j) {
@@ -255,8 +250,7 @@ class UdCovariance {
       for (int s = 0; s < n; ++s) {
         const S hs = h(a, s);
         if (hs == S(0)) continue;
-        const S* us = &u_(o + s, o);  // stride Capacity
-        for (int k = s; k < n; ++k) hu_(a, k) += hs * us[std::ptrdiff_t(k) * Capacity];
+        for (int k = s; k < n; ++k) hu_(a, k) += hs * u_(o + s, o + k);
       }
     }
     for (int a = 0; a < m; ++a) {
@@ -462,7 +456,7 @@ class UdCovariance {
         dt(j) = v.row(j).cwiseProduct(db.transpose()).dot(v.row(j));
         // A pivot that cancels to rounding noise is zero: 1 / noise would
         // scale noise into the coefficients.
-        inv(j) = dt(j) > kTiny && dt(j) > kCancelled * before ? S(1) / dt(j) : S(0);
+        inv(j) = dt(j) > kTiny && dt(j) > kUdCancelled<S> * before ? S(1) / dt(j) : S(0);
       }
       const Eigen::Matrix<S, 3, 3> to_coef = db.asDiagonal() * v.transpose() * inv.asDiagonal();
       for (int k = 0; k < row0; ++k) {
@@ -516,7 +510,7 @@ class UdCovariance {
       return gs::dot(y_.row(i).data(), wy, std::max(lo_(i), plo), std::min(hi_(i), phi));
     };
     // Each row's weighted norm before orthogonalization: a pivot that cancels
-    // below kCancelled of it is rounding noise (a dependent row) and is zero,
+    // below kUdCancelled of it is rounding noise (a dependent row) and is zero,
     // or its U+ column would be noise divided by noise.
     for (int i = 0; i < r; ++i) {
       const S* yi = y_.row(i).data();
@@ -529,7 +523,7 @@ class UdCovariance {
     for (int i = 0; i < j; ++i) coef_(i) = dot_with_pivot(i);
     for (;;) {
       // Column j of U+ (coef_ turns from dot products into U+(i, j)) and D+(j).
-      const bool degenerate = !(dj > std::numeric_limits<S>::min()) || dj <= kCancelled * norm0_(j);
+      const bool degenerate = !(dj > std::numeric_limits<S>::min()) || dj <= kUdCancelled<S> * norm0_(j);
       const S inv = degenerate ? S(0) : S(1) / dj;
       d_(o + j) = degenerate ? S(0) : dj;
       u_(o + j, o + j) = S(1);

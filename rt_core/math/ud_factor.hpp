@@ -18,6 +18,13 @@ using UdFactor = Eigen::Matrix<S, Capacity, Capacity, Eigen::ColMajor>;
 template <typename S, int Capacity>
 using UdDiagonal = Eigen::Matrix<S, Capacity, 1>;
 
+/// Logical column j of the factor of size n, from logical row 0 (contiguous).
+template <typename S, int Capacity>
+S* ud_column(UdFactor<S, Capacity>& u, int n, int j) {
+  const int o = Capacity - n;
+  return u.col(o + j).data() + o;
+}
+
 /// Share of what a pivot started from (a state's variance, a row's norm)
 /// below which it is rounding noise and taken as zero.
 template <typename S>

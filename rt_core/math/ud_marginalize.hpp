@@ -43,8 +43,7 @@ class UdMarginalizer {
   template <typename Flags>
   void update_below(Factor& u, Diagonal& d, int n, int k, const Flags& removed) {
     const int o = Capacity - n;
-    S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
-    auto column = [&](int j) { return base + std::ptrdiff_t(j) * Capacity; };
+    auto column = [&](int j) { return ud_column(u, n, j); };
     S c = d(o + k);
     S* __restrict a = a_.data();
     const S* colk = column(k);

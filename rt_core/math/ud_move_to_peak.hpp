@@ -46,8 +46,7 @@ class UdPeakMover {
     // after the other. Rows above p stay in place; a row k below p moves up
     // one and left one (logical (k, l) -> (k-1, l-1)) and joins at column k
     // with x = b(k-1). Column i is written only where column i+1 is read.
-    S* const base = u.data() + std::ptrdiff_t(o) * Capacity + o;  // logical (0, 0)
-    auto column = [&](int l) { return base + std::ptrdiff_t(l) * Capacity; };
+    auto column = [&](int l) { return ud_column(u, n, l); };
     S* __restrict xs = xs_.data();
     for (int k = 0; k < p; ++k) xs[k] = column(p)[k];
     for (int i = p; i + 1 < n; ++i) {
