@@ -1,9 +1,10 @@
 // A board as the rest of navbox sees it: what is wired where and how the
 // threads run, typed and with units, read from boards/<name>/board.conf by
 // load_board() (board_reader.hpp). Sections that only an RT board has (imu,
-// trigger, can, filter) are empty optionals on a companion board.
+// trigger, can, filter, camera) are empty optionals on a companion board.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -81,6 +82,14 @@ struct FilterConfig {
   std::string thread;
 };
 
+/// Where the (left) camera sits on the navigation box: the extrinsics the
+/// filter's delta-pose and PRF models use (Paper 3 eqs. 44-49) and, on a
+/// mock board, where the simulated camera is mounted.
+struct CameraConfig {
+  std::array<double, 3> p_body_cam_m{};                ///< optical centre in the body (IMU) frame
+  std::array<double, 4> q_body_cam_wxyz{1.0, 0, 0, 0};  ///< rotates camera vectors into the body frame, unit
+};
+
 struct DaemonConfig {
   std::string name;  ///< "stereo", "vo", "mapper", "mission"
   int cpu = -1;      ///< -1: any
@@ -116,6 +125,7 @@ struct BoardConfig {
   std::optional<CanConfig> can;
   DdsConfig dds;
   std::optional<FilterConfig> filter;
+  std::optional<CameraConfig> camera;
 
   std::vector<ThreadConfig> threads;
   std::vector<DaemonConfig> daemons;

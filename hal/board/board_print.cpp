@@ -54,6 +54,12 @@ std::string describe(const BoardConfig& c) {
       << f.odometry_max_delay_s << " s, max_updates_per_cycle " << f.max_updates_per_cycle
       << ", thread " << f.thread << "\n";
   }
+  if (c.camera) {
+    const auto& p = c.camera->p_body_cam_m;
+    const auto& q = c.camera->q_body_cam_wxyz;
+    o << "  camera: at (" << p[0] << ", " << p[1] << ", " << p[2] << ") m in the body frame, q_body_cam ("
+      << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3] << ")\n";
+  }
   std::vector<const ThreadConfig*> threads;
   for (const ThreadConfig& t : c.threads) threads.push_back(&t);
   std::stable_sort(

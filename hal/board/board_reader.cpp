@@ -31,8 +31,8 @@ constexpr Word<FilterScalar> kScalars[] = {{"double", FilterScalar::kDouble},
 constexpr Word<int> kImuDrivers[] = {{"adis164xx", 0}};
 constexpr Word<int> kCanDrivers[] = {{"autopilot_can", 0}};
 
-constexpr std::array<std::string_view, 6> kPlainSections = {"board", "imu", "trigger",
-                                                            "can",   "dds", "filter"};
+constexpr std::array<std::string_view, 7> kPlainSections = {
+    "board", "imu", "trigger", "can", "dds", "filter", "camera"};
 constexpr std::array<std::string_view, 5> kThreadNames = {"imu", "trigger", "filter", "control",
                                                           "link"};
 constexpr std::array<std::string_view, 4> kDaemonNames = {"stereo", "vo", "mapper", "mission"};
@@ -174,6 +174,18 @@ class Reader {
     store(f.thread, r.text("thread", Need::kRequired), parsed_, r, "thread");
   }
 
+  void camera(SectionReader& r) {
+    CameraConfig& cam = c_.camera.emplace();
+    if (const auto p = r.numbers("p_body_cam_m", Need::kRequired, 3)) {
+      std::copy(p->begin(), p->end(), cam.p_body_cam_m.begin());
+      parsed_.add(r.name(), "p_body_cam_m");
+    }
+    if (const auto q = r.numbers("q_body_cam_wxyz", Need::kRequired, 4)) {
+      std::copy(q->begin(), q->end(), cam.q_body_cam_wxyz.begin());
+      parsed_.add(r.name(), "q_body_cam_wxyz");
+    }
+  }
+
   void thread(SectionReader& r, std::string_view thread_name) {
     ThreadConfig& t = c_.threads.emplace_back();
     t.name = std::string(thread_name);
@@ -230,6 +242,8 @@ bool read_section(Reader& reader, SectionReader& r) {
     reader.dds(r);
   } else if (n == "filter") {
     reader.filter(r);
+  } else if (n == "camera") {
+    reader.camera(r);
   } else if (kind == "thread" && !instance.empty()) {
     reader.thread(r, instance);
   } else if (kind == "daemon" && known_daemon) {
@@ -255,7 +269,7 @@ void check_sections_for_role(const std::vector<ConfSection>& sections, const Boa
     return;
   }
   if (!parsed.ok("board", "role")) return;
-  for (const std::string_view name : {"imu", "trigger", "can", "filter"}) {
+  for (const std::string_view name : {"imu", "trigger", "can", "filter", "camera"}) {
     const auto it = find(name);
     if (config.role == Role::kRt && it == sections.end()) {
       errors.add(0, "missing section [" + std::string(name) + "]: a role = rt board needs it");

@@ -1,6 +1,7 @@
 // Device rules of a board (see board_rules.hpp): IMU rate and SPI limits,
-// trigger debounce, the filter's clone capacity, device names for the HAL
-// port, CAN bit rate, DDS names, and the toolchain file.
+// trigger debounce, the filter's clone capacity, the camera extrinsics,
+// device names for the HAL port, CAN bit rate, DDS names, and the toolchain
+// file.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -17,6 +18,9 @@ namespace {
 
 using rules::num;
 using rules::Use;
+
+constexpr double kMaxLeverArm_m = 1.0;
+constexpr double kUnitQuaternionTolerance = 1e-3;
 
 class DeviceRules : public rules::RuleContext {
  public:
@@ -128,6 +132,31 @@ class DeviceRules : public rules::RuleContext {
     }
   }
 
+  /// The camera extrinsics: a lever arm a navigation box can have, a unit quaternion.
+  void camera() {
+    if (!c_.camera) return;
+    const CameraConfig& cam = *c_.camera;
+    if (ok("camera", "p_body_cam_m")) {
+      const auto& p = cam.p_body_cam_m;
+      const double length_m = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (length_m > kMaxLeverArm_m) {
+        add(line("camera", "p_body_cam_m"),
+            "p_body_cam_m puts the camera " + num(length_m) + " m from the IMU, more than " +
+                num(kMaxLeverArm_m) + " m on one navigation box: the lever arm is in metres");
+      }
+    }
+    if (ok("camera", "q_body_cam_wxyz")) {
+      const auto& q = cam.q_body_cam_wxyz;
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1.0) <= kUnitQuaternionTolerance)) {
+        add(line("camera", "q_body_cam_wxyz"),
+            "q_body_cam_wxyz has norm " + num(norm) +
+                ", not a unit quaternion (w, x, y, z): normalize it (within " +
+                num(kUnitQuaternionTolerance) + ")");
+      }
+    }
+  }
+
   void device_name(std::string_view section, std::string_view key, const std::string& value,
                    bool (*valid)(std::string_view), std::string_view linux_form) {
     if (!ok(section, key) || !ok("board", "hal_port")) return;
@@ -221,6 +250,7 @@ void check_device_rules(const BoardConfig& config, const ParsedKeys& parsed,
   r.imu();
   r.trigger();
   r.filter();
+  r.camera();
   r.devices();
   r.toolchain(project_root);
 }

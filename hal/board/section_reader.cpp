@@ -198,6 +198,28 @@ std::optional<std::vector<std::int64_t>> SectionReader::integer_list(std::string
   return values;
 }
 
+std::optional<std::vector<double>> SectionReader::numbers(std::string_view key, Need need,
+                                                          std::size_t count) {
+  const ConfEntry* e = entry(key, need);
+  if (!e) return std::nullopt;
+  std::vector<double> values;
+  for (const std::string_view item : split_list(e->value)) {
+    const auto v = parse_number(item);
+    if (!v) {
+      bad_value(*e, "a comma list of " + std::to_string(count) + " decimal numbers");
+      return std::nullopt;
+    }
+    values.push_back(*v);
+  }
+  if (values.size() != count) {
+    errors_.add(e->line, "'" + e->key + "' in [" + section_.name + "] needs " +
+                             std::to_string(count) + " comma-separated numbers, got " +
+                             std::to_string(values.size()));
+    return std::nullopt;
+  }
+  return values;
+}
+
 std::optional<std::vector<std::string>> SectionReader::text_list(std::string_view key, Need need) {
   const ConfEntry* e = entry(key, need);
   if (!e) return std::nullopt;

@@ -42,6 +42,9 @@ class SectionReader {
   [[nodiscard]] std::optional<std::vector<std::int64_t>> integer_list(std::string_view key,
                                                                       Need need, std::int64_t min,
                                                                       std::int64_t max);
+  /// Comma list of exactly `count` finite decimal numbers (a vector, a quaternion).
+  [[nodiscard]] std::optional<std::vector<double>> numbers(std::string_view key, Need need,
+                                                           std::size_t count);
   /// Comma list of words, or 'none' (empty).
   [[nodiscard]] std::optional<std::vector<std::string>> text_list(std::string_view key, Need need);
 

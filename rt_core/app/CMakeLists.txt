@@ -3,6 +3,7 @@
 add_library(navbox_rt_app STATIC
   allocation_audit.cpp
   control_task.cpp
+  filter_setup.cpp
   filter_task.cpp
   health_report.cpp
   imu_task.cpp

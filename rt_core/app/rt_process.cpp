@@ -20,11 +20,10 @@
 #include "hal/linux/posix_rt_thread.hpp"
 #include "hal/linux/socket_can.hpp"
 #include "hal/linux/spidev_device.hpp"
-#include "hal/mock/world/camera_geometry.hpp"
-#include "hal/mock/world/filter_imu_noise.hpp"
 #include "hal/mock/world/initial_estimate.hpp"
 #include "hal/mock/world/seed_streams.hpp"
 #include "rt_core/app/control_task.hpp"
+#include "rt_core/app/filter_setup.hpp"
 #include "rt_core/app/filter_task.hpp"
 #include "rt_core/app/health_report.hpp"
 #include "rt_core/app/imu_task.hpp"
@@ -95,19 +94,6 @@ class ThreadSet {
   bool downgraded_ = false;
 };
 
-estimation::LrInsOptions filter_options(const board::BoardConfig& b, const estimation::CameraExtrinsics& camera) {
-  estimation::LrInsOptions o;
-  // The ADIS16407 data sheet's noise (hal/mock/world/imu_noise.cpp documents
-  // the numbers); the simulated chip uses the same.
-  o.imu = sim::filter_imu_noise(sim::ImuNoise::adis16407());
-  o.camera = camera;
-  o.odometry[0].line = b.trigger->gpio_lines.front();
-  o.odometry[0].max_delay_s = b.filter->odometry_max_delay_s;
-  o.max_updates_per_cycle = b.filter->max_updates_per_cycle;
-  o.gravity_enabled = true;
-  return o;
-}
-
 }  // namespace
 
 int run_rt_process(const RtOptions& options) {
@@ -121,10 +107,16 @@ int run_rt_process(const RtOptions& options) {
     return 2;
   }
   const board::BoardConfig& b = std::get<board::BoardConfig>(loaded);
-  if (b.role != board::Role::kRt || !b.imu || !b.trigger || !b.filter || b.trigger->gpio_lines.empty()) {
-    std::fprintf(stderr, "navbox-rt: board '%s' is not an RT board with imu, trigger and filter sections "
+  if (b.role != board::Role::kRt || !b.imu || !b.trigger || !b.filter || !b.camera || b.trigger->gpio_lines.empty()) {
+    std::fprintf(stderr, "navbox-rt: board '%s' is not an RT board with imu, trigger, filter and camera sections "
                  "(role = %s); navbox-rt runs on boards such as boards/pc-sim\n",
                  b.name.c_str(), std::string(board::to_string(b.role)).c_str());
+    return 2;
+  }
+  if (!imu_noise(b.imu->model)) {
+    std::fprintf(stderr, "navbox-rt: board '%s' has an %s IMU; navbox's IMU driver (drivers/adis164xx) drives the "
+                 "ADIS16400/16405/16407 only, the ADIS1647x register map needs a driver of its own (not written yet)\n",
+                 b.name.c_str(), std::string(board::to_string(b.imu->model)).c_str());
     return 2;
   }
   const auto host_errors = board::check_against_host(b, lx::online_cpu_count());
@@ -168,7 +160,7 @@ int run_rt_process(const RtOptions& options) {
 
   lx::LinuxClock clock;
   auto channels = std::make_unique<RtChannels>();
-  const estimation::CameraExtrinsics camera = sim::default_camera_extrinsics();
+  const estimation::CameraExtrinsics camera = camera_extrinsics(*b.camera);
 
   // --- devices -----------------------------------------------------------------------------
   std::unique_ptr<PcSimHardware> hardware;
@@ -252,7 +244,7 @@ int run_rt_process(const RtOptions& options) {
   }
 
   // --- the filter --------------------------------------------------------------------------
-  auto filter = std::make_unique<RtFilter>(filter_options(b, camera));
+  auto filter = std::make_unique<RtFilter>(filter_options(b));
   estimation::InitialSigmas sigma;
   FilterTaskOptions filter_task_options;
   filter_task_options.period_ns = period_ns(b.thread("filter").period_s);

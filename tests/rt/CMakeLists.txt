@@ -23,3 +23,8 @@ target_compile_definitions(navbox-test-rt-hostile PRIVATE
 add_dependencies(navbox-test-rt-hostile navbox-vo navbox-rt-alloc-probe)
 navbox_target_defaults(navbox-test-rt-hostile)
 gtest_discover_tests(navbox-test-rt-hostile DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
+add_executable(navbox-test-filter-setup test_filter_setup.cpp)
+target_link_libraries(navbox-test-filter-setup PRIVATE navbox_rt_app GTest::gtest_main)
+navbox_target_defaults(navbox-test-filter-setup)
+gtest_discover_tests(navbox-test-filter-setup DISCOVERY_TIMEOUT 60)

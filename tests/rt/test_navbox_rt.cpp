@@ -27,6 +27,10 @@ TEST(NavboxRt, RefusesABadBoardWithItsErrors) {
   const pid_t companion = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/companion-core2duo"}, err);
   EXPECT_EQ(wait_exit(companion), 2);
   EXPECT_NE(read_file(err).find("not an RT board"), std::string::npos) << read_file(err);
+  const pid_t no_driver = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/rpi-cm4"}, err);
+  EXPECT_EQ(wait_exit(no_driver), 2);
+  EXPECT_NE(read_file(err).find("adis16470 IMU; navbox's IMU driver (drivers/adis164xx) drives the ADIS16400/16405/16407 only"),
+            std::string::npos) << read_file(err);
 }
 
 TEST(NavboxRt, SaysPlainlyWhenRealTimeIsRefusedAndRunsBestEffortOnlyWhenAsked) {

@@ -69,6 +69,10 @@ odometry_max_delay_s = 0.3
 max_updates_per_cycle = 4
 thread = filter
 
+[camera]
+p_body_cam_m = 0.1, 0, 0
+q_body_cam_wxyz = 0.5, -0.5, 0.5, -0.5
+
 [thread.imu]
 priority = 80
 cpu = 1

@@ -316,6 +316,23 @@ TEST_F(BoardErrors, BarometerNoiseNeedsAnImuWithABarometer) {
   EXPECT_ERROR(load(t_), line, "baro_sigma_m is set but the ADIS16470 has no barometer");
 }
 
+TEST_F(BoardErrors, CameraExtrinsicsAreALeverArmAndAUnitQuaternion) {
+  const int p = t_.set("camera", "p_body_cam_m", "0.1, 0");
+  EXPECT_ERROR(load(t_), p, "'p_body_cam_m' in [camera] needs 3 comma-separated numbers, got 2");
+  t_.set("camera", "p_body_cam_m", "0.1, 0, 5cm");
+  EXPECT_ERROR(load(t_), p, "expected a comma list of 3 decimal numbers in metres");
+  t_.set("camera", "p_body_cam_m", "100, 0, 0");
+  EXPECT_ERROR(load(t_), p, "p_body_cam_m puts the camera 100 m from the IMU, more than 1 m");
+  t_.set("camera", "p_body_cam_m", "0.1, 0, 0");
+  const int q = t_.set("camera", "q_body_cam_wxyz", "1, 1, 0, 0");
+  EXPECT_ERROR(load(t_), q, "q_body_cam_wxyz has norm 1.41421356237, not a unit quaternion (w, x, y, z): normalize it");
+  t_.set("camera", "q_body_cam_wxyz", "0.5, -0.5, 0.5");
+  EXPECT_ERROR(load(t_), q, "'q_body_cam_wxyz' in [camera] needs 4 comma-separated numbers, got 3");
+  t_.set("camera", "q_body_cam_wxyz", "0.5, -0.5, 0.5, -0.5");
+  const int header = t_.remove("camera", "q_body_cam_wxyz");
+  EXPECT_ERROR(load(t_), header, "missing key 'q_body_cam_wxyz' in [camera]");
+}
+
 TEST_F(BoardErrors, DevicesMustMatchTheHalPort) {
   const int port = t_.key("imu", "spi_device");
   auto e = load(t_);

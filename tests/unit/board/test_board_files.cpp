@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 #include "board_test_util.hpp"
 #include "hal/board/adis_limits.hpp"
@@ -89,6 +90,9 @@ TEST(BoardFiles, BaseTestBoardParsesEveryField) {
   EXPECT_EQ(c.dds.peers, std::vector<std::string>{"127.0.0.1"});
   EXPECT_EQ(c.filter->max_clones, 12);
   EXPECT_DOUBLE_EQ(c.filter_hz(), 100.0);
+  ASSERT_TRUE(c.camera.has_value());
+  EXPECT_EQ(c.camera->p_body_cam_m, (std::array<double, 3>{0.1, 0.0, 0.0}));
+  EXPECT_EQ(c.camera->q_body_cam_wxyz, (std::array<double, 4>{0.5, -0.5, 0.5, -0.5}));
   const ThreadConfig& imu = c.thread("imu");
   EXPECT_EQ(imu.priority, 80);
   EXPECT_EQ(imu.cpu, 1);

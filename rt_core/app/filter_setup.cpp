@@ -1,0 +1,38 @@
+#include "rt_core/app/filter_setup.hpp"
+
+#include "hal/mock/world/filter_imu_noise.hpp"
+
+namespace navbox::app {
+
+estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c) {
+  estimation::CameraExtrinsics e;
+  e.p_body_cam = Eigen::Vector3d(c.p_body_cam_m[0], c.p_body_cam_m[1], c.p_body_cam_m[2]);
+  const auto& q = c.q_body_cam_wxyz;
+  e.q_body_cam = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+  return e;
+}
+
+std::optional<estimation::ImuNoiseDensities> imu_noise(board::ImuModel model) {
+  switch (model) {
+    case board::ImuModel::kAdis16407:
+      // The ADIS16407 data sheet's figures (hal/mock/world/imu_noise.cpp
+      // documents them and their conversion); the simulated chip uses the same.
+      return sim::filter_imu_noise(sim::ImuNoise::adis16407());
+    case board::ImuModel::kAdis16470:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+estimation::LrInsOptions filter_options(const board::BoardConfig& b) {
+  estimation::LrInsOptions o;
+  o.imu = *imu_noise(b.imu->model);
+  o.camera = camera_extrinsics(*b.camera);
+  o.odometry[0].line = b.trigger->gpio_lines.front();
+  o.odometry[0].max_delay_s = b.filter->odometry_max_delay_s;
+  o.max_updates_per_cycle = b.filter->max_updates_per_cycle;
+  o.gravity_enabled = true;
+  return o;
+}
+
+}  // namespace navbox::app
