@@ -239,7 +239,7 @@ class LrIns {
   Result enqueue(const Measurement& m);
 
   // Prediction (lr_ins_prediction.hpp).
-  void plan_slots(int triggers_due, bool& pose_clone, std::array<bool, kMaxSlots>& keep,
+  void plan_slots(int triggers_due, bool augmenting, bool& pose_clone, std::array<bool, kMaxSlots>& keep,
                   int& accepted_triggers);
   [[nodiscard]] bool is_switch_target(const Slot<double>& s) const;
   int replay_imu_steps(int accepted_triggers, bool pose_clone,

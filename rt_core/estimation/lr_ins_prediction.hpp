@@ -14,16 +14,17 @@ bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
 }
 
 /// Decides which slots survive this prediction and how many due triggers get
-/// a clone. Rules (in this order): clones no source holds are marginalized;
-/// a PRF augmentation with both PRF slots taken drops the older PRF (never
-/// the switch target); if clone capacity is still short, the oldest clones
+/// a clone. Rules (in this order): clones no source holds are marginalized
+/// (a pending augmentation holds its clone, also while it waits);
+/// an augmentation in this prediction with both PRF slots taken drops the
+/// older PRF (never the switch target); if clone capacity is still short, the oldest clones
 /// that are no source's keyframe are evicted; triggers beyond that are
 /// refused (kCloneCapacityFull). pose_clone: this prediction also takes the
 /// clone a switch into the current pose goes into next cycle; it gets a slot
 /// before any trigger, and is refused (with the switch) only if every clone
 /// is a keyframe.
 template <typename S, typename Cov>
-void LrIns<S, Cov>::plan_slots(int triggers_due, bool& pose_clone,
+void LrIns<S, Cov>::plan_slots(int triggers_due, bool augmenting, bool& pose_clone,
                                std::array<bool, kMaxSlots>& keep, int& accepted_triggers) {
   int clones = 0, prfs = 0;
   for (int i = 0; i < slot_count_; ++i) {
@@ -32,7 +33,7 @@ void LrIns<S, Cov>::plan_slots(int triggers_due, bool& pose_clone,
                            (augmentation_ && augmentation_->clone_slot == i);
     if (keep[std::size_t(i)]) (s.kind == SlotKind::kClone ? clones : prfs) += 1;
   }
-  if (augmentation_ && prfs >= kMaxPrfs) {
+  if (augmenting && prfs >= kMaxPrfs) {
     for (int i = slot_count_ - 1; i >= 0; --i) {
       const auto& s = slots_[std::size_t(i)];
       const bool target = is_switch_target(s);
@@ -164,13 +165,19 @@ void LrIns<S, Cov>::cycle() {
   int accepted = 0;
   bool pose_clone = switch_ && switch_->wants_pose_clone();
   const bool switching = switch_ && switch_->ready();
-  plan_slots(triggers_due, pose_clone, keep, accepted);
+  // Bounded work per cycle: a PRF augmentation never shares a prediction with
+  // a reference switch. It waits one cycle (its clone held, its observation
+  // relative to the clone, so the new frame changes nothing in it): the
+  // worst cycle is a switch with a trigger and the updates, not also an
+  // augmentation with a PRF drop (tests/wcet).
+  const bool augmenting = augmentation_ && !switching;
+  plan_slots(triggers_due, augmenting, pose_clone, keep, accepted);
   std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
   std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
   interval_.reset();
   const std::int64_t t_start_ns = imu_steps_.empty() ? t_imu_ns_ : imu_steps_.at(0).t0_ns;
   const int taps = replay_imu_steps(accepted, pose_clone, tap_pose, tap_trigger);
-  const int aug = augmentation_ ? 1 : 0;
+  const int aug = augmenting ? 1 : 0;
   int survivors = 0;
   for (int i = 0; i < slot_count_; ++i) survivors += keep[std::size_t(i)];
 
@@ -207,7 +214,7 @@ void LrIns<S, Cov>::cycle() {
   dp_since_prediction_m_.setZero();
   dv_since_prediction_mps_.setZero();
   Slot<double> aug_slot;
-  if (augmentation_) {
+  if (augmenting) {
     const Slot<double>& z = slots_[std::size_t(augmentation_->clone_slot)];
     const PrfObservation& obs = augmentation_->observation;
     const PrfAugmentation<double> a =
@@ -247,7 +254,7 @@ void LrIns<S, Cov>::cycle() {
     s.pose = tap_pose[std::size_t(j)];
     s.p_first_nav_m = s.pose.p_nav_m;
   }
-  if (augmentation_) next[std::size_t(count++)] = aug_slot;
+  if (augmenting) next[std::size_t(count++)] = aug_slot;
   for (int i = 0; i < slot_count_; ++i) {
     if (keep[std::size_t(i)]) next[std::size_t(count++)] = slots_[std::size_t(i)];
   }
@@ -286,8 +293,10 @@ void LrIns<S, Cov>::cycle() {
   }
   ++counters_.predictions;
   counters_.clones_taken += std::uint64_t(taps - (pose_clone ? 1 : 0));
-  if (augmentation_) ++counters_.prfs_augmented;
-  augmentation_.reset();
+  if (augmenting) {
+    ++counters_.prfs_augmented;
+    augmentation_.reset();
+  }
   if (pose_clone) switch_->reference_cloned = true;  // the switch is ready for the next cycle
   if (switch_slot >= 0) {
     for (int i = switch_slot; i + 1 < count; ++i) next[std::size_t(i)] = next[std::size_t(i + 1)];
@@ -296,6 +305,15 @@ void LrIns<S, Cov>::cycle() {
   slots_ = next;
   slot_count_ = count;
   t_predicted_ns_ = t_imu_ns_;
+  if (augmentation_) {  // waited: its clone (held above) has a new place
+    const PrfObservation& obs = augmentation_->observation;
+    if (const auto cs = clone_slot(obs.line, obs.seq)) {
+      augmentation_->clone_slot = *cs;
+    } else {
+      augmentation_.reset();
+      rejections_.add(Rejection::kExpiredTrigger);
+    }
+  }
   if (transform) {
     apply_switch_to_direct_states(*transform);
     ++frame_id_;

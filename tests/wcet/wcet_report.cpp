@@ -122,6 +122,17 @@ const StepResult* Report::step(const std::string& name) const {
   return nullptr;
 }
 
+const StepResult* Report::worst_cycle() const {
+  const StepResult* worst = nullptr;
+  const auto size = [&](const StepResult& s) {
+    return timed ? s.worst_max_us() : double(s.instructions.value_or(0));
+  };
+  for (const auto& s : steps) {
+    if (s.name.rfind("worst_cycle", 0) == 0 && (worst == nullptr || size(s) > size(*worst))) worst = &s;
+  }
+  return worst;
+}
+
 std::string markdown(const Report& r) {
   const bool is_float = r.scalar == "float";
   std::string m;
@@ -167,9 +178,9 @@ std::string markdown(const Report& r) {
   m += "\nTimes in microseconds. Steps:\n\n";
   for (const auto& s : r.steps) m += "- `" + s.name + "`: " + s.what + "\n";
   if (r.timed) {
-    if (const StepResult* w = r.step("worst_cycle")) {
+    if (const StepResult* w = r.worst_cycle()) {
       const double wc = w->worst_max_us();
-      m += "\n**Worst cycle: " + fixed(wc, 1) + " us = " + fixed(100.0 * wc / r.period_us, 1) +
+      m += "\n**Worst cycle (" + w->name + "): " + fixed(wc, 1) + " us = " + fixed(100.0 * wc / r.period_us, 1) +
            " % of the " + fixed(r.period_us, 0) +
            " us period** (target <= " + fixed(r.target_us, 0) +
            " us: " + (wc <= r.target_us ? "met" : "NOT met") + ").\n";
@@ -238,8 +249,9 @@ std::string json(const Report& r) {
   }
   j.end_object();
   if (r.timed) {
-    const StepResult* w = r.step("worst_cycle");
+    const StepResult* w = r.worst_cycle();
     const double wc = w != nullptr ? w->worst_max_us() : std::nan("");
+    j.value("worst_cycle_step", w != nullptr ? w->name : std::string());
     j.value("worst_cycle_us", wc);
     j.value("worst_cycle_fraction_of_period", wc / r.period_us);
     j.value("target_met", w != nullptr && wc <= r.target_us);

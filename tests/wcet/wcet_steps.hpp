@@ -316,14 +316,11 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
         "clone, taken the cycle before, at the top of the slots: moved to the peak)",
         std::move(st), StepInputs{}, e);
   }
-  {
-    State st = prfs_at_peak.copy();
-    const std::uint64_t newest = Rig::newest_clone_seq(st);
-    Rig::require(st.filter->add_prf(rig.prf_observation(*st.filter, 3, newest)), "PRF sighting");
-    Rig::require(st.filter->request_switch_to_current_pose(estimation::SwitchRotation::kFull),
-                 "switch into the pose");
-    rig.cycle(st, false);  // clones the reference pose, queues the augmentation
-    rig.feed_imu(*st.filter, k - 1);
+  // The filter's worst cycles: a switch with a trigger and two delta poses
+  // (the augmentation of a new PRF sighted then waits for the next cycle),
+  // and that next cycle (the augmentation with a PRF drop, a trigger and two
+  // delta poses). The report's worst cycle is the larger of the two.
+  const auto worst_inputs = [&](State& st, std::uint64_t newest) {
     const auto& f = *st.filter;
     StepInputs in;
     const std::int64_t t_last = f.time_ns() + kImuPeriodNs;
@@ -336,6 +333,39 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     const std::uint64_t c1 = Rig::clone_seq(f, 1), c2 = Rig::clone_seq(f, 2);
     in.delta_poses.push_back(rig.delta_pose(f, c1, newest, {c1, newest}));
     in.delta_poses.push_back(rig.delta_pose(f, c2, newest, {c2, c1, newest}));
+    return in;
+  };
+  {
+    State st = prfs_at_peak.copy();
+    const std::uint64_t newest = Rig::newest_clone_seq(st);
+    Rig::require(st.filter->add_prf(rig.prf_observation(*st.filter, 3, newest)), "PRF sighting");
+    Rig::require(st.filter->request_switch_to_current_pose(estimation::SwitchRotation::kFull),
+                 "switch into the pose");
+    rig.cycle(st, false);  // clones the reference pose, queues the augmentation
+    rig.feed_imu(*st.filter, k - 1);
+    StepInputs in = worst_inputs(st, newest);
+    ExpectedEffect e;
+    e.counters.predictions = 1;
+    e.counters.clones_taken = 1;
+    e.counters.clones_evicted = 1;
+    e.counters.clones_marginalized = 1;
+    e.counters.switches = 1;
+    e.counters.delta_pose_updates = 2;
+    e.slots = estimation::kMaxSlots - 1;
+    e.states = estimation::kStateCapacity - estimation::kSlotSize;
+    add("worst_cycle",
+        "one cycle at 99 states: strapdown step + trigger (clone, eviction) + prediction + "
+        "full-rotation switch into the current pose (its clone, taken the cycle before) + two 6-D "
+        "delta-pose updates; a PRF augmentation due waits for the next cycle",
+        std::move(st), std::move(in), e);
+  }
+  {
+    State st = prfs_at_peak.copy();
+    const std::uint64_t newest = Rig::newest_clone_seq(st);
+    Rig::require(st.filter->add_prf(rig.prf_observation(*st.filter, 3, newest)), "PRF sighting");
+    rig.cycle(st, false);  // queues the augmentation
+    rig.feed_imu(*st.filter, k - 1);
+    StepInputs in = worst_inputs(st, newest);
     ExpectedEffect e;
     e.counters.predictions = 1;
     e.counters.clones_taken = 1;
@@ -343,14 +373,10 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     e.counters.clones_marginalized = 1;
     e.counters.prfs_augmented = 1;
     e.counters.prfs_dropped = 1;
-    e.counters.switches = 1;
     e.counters.delta_pose_updates = 2;
-    e.slots = estimation::kMaxSlots - 1;
-    e.states = estimation::kStateCapacity - estimation::kSlotSize;
-    add("worst_cycle",
+    add("worst_cycle_augmentation",
         "one cycle at 99 states: strapdown step + trigger (clone, eviction) + PRF augmentation "
-        "(drop) + prediction + full-rotation switch into the current pose (its clone, taken the "
-        "cycle before) + two 6-D delta-pose updates",
+        "(drop at the peak) + prediction + two 6-D delta-pose updates",
         std::move(st), std::move(in), e);
   }
   return steps;

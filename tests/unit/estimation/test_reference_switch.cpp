@@ -215,6 +215,51 @@ TEST_F(Switch, IntoPrfFull) {
   EXPECT_GT(std::acos(-g.z() / g.norm()), 0.2);
 }
 
+TEST_F(Switch, APrfAugmentationWaitsForTheCycleAfterASwitchAndLosesNothing) {
+  const LrInsOptions o = make_options(1, true);
+  start(o);
+  // A first sighting of landmark 2 from the newest clone of the camera line.
+  std::optional<int> clone;
+  for (int i = 0; i < f_->slot_count() && !clone; ++i) {
+    if (f_->slot(i).kind == SlotKind::kClone && f_->slot(i).line == kLine0) clone = i;
+  }
+  ASSERT_TRUE(clone);
+  const std::uint32_t line = f_->slot(*clone).line;
+  const std::uint64_t seq = f_->slot(*clone).seq;
+  const SlotPose<double> landmark2{Vec3(-1.0, 2.0, 0.3), euler_q(0.1, 0.05, -0.4)};
+  const PrfObservation sighting =
+      sim_->prf_observation(2, landmark2, line, seq, pose_covariance(0.02, 0.01), true);
+  EXPECT_FALSE(f_->add_prf(sighting));
+  f_->cycle();  // processes the sighting: the augmentation goes into the next prediction
+  ASSERT_FALSE(f_->prf_slot(2));
+  const Snapshot before = snapshot(*f_);
+  Extrinsics<double> ext;
+  ext.p_body_cam_m = o.camera.p_body_cam;
+  ext.c_body_cam = o.camera.q_body_cam.toRotationMatrix();
+  const SlotPose<double> prf_old_frame =
+      prf_augmentation<double>(f_->slot(*f_->clone_slot(line, seq)).pose, ext, sighting.p_cam_prf,
+                               sighting.q_cam_prf).prf;
+  const SwitchTransform<double> t =
+      switch_transform<double>(f_->slot(*f_->prf_slot(1)).pose, SwitchRotation::kFull);
+
+  EXPECT_FALSE(f_->request_switch_to_prf(1, SwitchRotation::kFull));
+  f_->cycle();  // switches; the augmentation waits, its clone held
+  EXPECT_EQ(f_->counters().switches, before.counters.switches + 1);
+  EXPECT_EQ(f_->counters().prfs_augmented, before.counters.prfs_augmented);
+  EXPECT_EQ(f_->counters().prfs_dropped, before.counters.prfs_dropped);
+  EXPECT_FALSE(f_->prf_slot(2));
+  ASSERT_TRUE(f_->clone_slot(line, seq));
+
+  f_->cycle();  // augments, in the new frame
+  EXPECT_EQ(f_->counters().prfs_augmented, before.counters.prfs_augmented + 1);
+  EXPECT_EQ(f_->rejections().total(), 0u);
+  ASSERT_TRUE(f_->prf_slot(2));
+  // The same landmark as an augmentation before the switch, re-expressed.
+  const SlotPose<double>& prf = f_->slot(*f_->prf_slot(2)).pose;
+  EXPECT_LT((prf.p_nav_m - t.position(prf_old_frame.p_nav_m)).norm(), 1e-9);
+  EXPECT_LT(attitude_difference(prf.q_nav, t.orientation(prf_old_frame.q_nav)).norm(), 1e-9);
+}
+
 TEST_F(Switch, IntoCurrentPoseYawOnly) {
   start(make_options(1, true));
   const Snapshot pre = snapshot(*f_);
