@@ -52,6 +52,9 @@ Usage: navbox-wcet [options]
   --cpu C                pin to CPU C (default: the last CPU this process may use)
   --no-fifo              do not try SCHED_FIFO for the timed sections
   --fifo-priority P      SCHED_FIFO priority (default 80)
+  --cold-split           also time each step after a flush and one untimed run on a
+                         copy of its state (code warm, its state cold): splits the
+                         cold penalty into code and data (a diagnostic table)
   --llc-bytes N          last-level cache size to flush (default: from sysfs/sysconf);
                          cold runs write a buffer of 2 N bytes before each run
   --instructions-from F  take instruction counts from F (written by a --callgrind run)
@@ -70,6 +73,7 @@ struct Config {
   int runs = 100;
   bool is_float = false;
   bool warm = true, cold = true;
+  bool cold_split = false;
   int imu_per_cycle = 10;
   std::string json_path, markdown_path;
   int cpu = -1;
@@ -87,7 +91,7 @@ Config parse(int argc, char** argv) {
   const navbox::sim::CliArgs a(argc, argv, 1,
                                {"runs", "imu-per-cycle", "json", "markdown", "cpu", "fifo-priority",
                                 "llc-bytes", "instructions-from", "callgrind-out", "counts-out"},
-                               {"help", "float", "double", "warm", "cold", "no-fifo", "callgrind"});
+                               {"help", "float", "double", "warm", "cold", "no-fifo", "callgrind", "cold-split"});
   Config c;
   c.exe = argv[0];
   if (a.has("help")) {
@@ -101,6 +105,8 @@ Config parse(int argc, char** argv) {
   c.is_float = a.has("float");
   if (a.has("warm")) c.cold = false;
   if (a.has("cold")) c.warm = false;
+  c.cold_split = a.has("cold-split");
+  if (c.cold_split && !c.cold) throw std::invalid_argument("--cold-split needs the cold runs: leave out --warm");
   const double runs = a.number("runs", c.runs);
   if (!(runs >= 1 && runs <= 1e6))
     throw std::invalid_argument("--runs must be between 1 and 1000000");
@@ -286,18 +292,22 @@ int run(const Config& c) {
       r.name = s->name();
       r.what = s->what();
       std::uint64_t max_instructions = 0;
-      for (const bool cold : {false, true}) {
-        if ((cold && !c.cold) || (!cold && !c.warm)) continue;
+      enum class Mode { kWarm, kCold, kColdCodeWarm };
+      for (const Mode mode : {Mode::kWarm, Mode::kCold, Mode::kColdCodeWarm}) {
+        const bool cold = mode != Mode::kWarm;
+        if ((cold && !c.cold) || (!cold && !c.warm) || (mode == Mode::kColdCodeWarm && !c.cold_split)) continue;
+        const char* mode_name = mode == Mode::kWarm ? "warm" : mode == Mode::kCold ? "cold" : "cold, code warm";
         std::vector<double> samples;
         samples.reserve(std::size_t(c.runs));
         checked_run(*s);  // warm-up: code, data and branch predictors
         for (int k = 0; k < c.runs; ++k) {
           if (k % 20 == 0) {
             std::fprintf(stderr, "\r[wcet] %d/%zu %-22s %s %d/%d   ", index, steps.size(),
-                         s->name().c_str(), cold ? "cold" : "warm", k, c.runs);
+                         s->name().c_str(), mode_name, k, c.runs);
           }
           s->restore();
           if (cold) flusher->flush();
+          if (mode == Mode::kColdCodeWarm) s->run_on_a_copy();
           double us = 0.0;
           std::size_t allocations = 0;
           {
@@ -318,7 +328,8 @@ int run(const Config& c) {
             throw std::runtime_error("step " + s->name() + " did not do its work: " + why);
           samples.push_back(us);
         }
-        (cold ? r.cold : r.warm) = navbox::wcet::summarize(samples);
+        (mode == Mode::kWarm ? r.warm : mode == Mode::kCold ? r.cold : r.cold_code_warm) =
+            navbox::wcet::summarize(samples);
       }
       if (!c.instructions_from.empty()) {
         const auto it = counted.find(s->name());

@@ -48,10 +48,11 @@ TEST(WcetRig, FullCapacityInBothWorstCaseOrders) {
 void run_all_steps(int imu_per_cycle) {
   const WcetRig<double> rig(imu_per_cycle);
   auto steps = make_steps(rig);
-  ASSERT_EQ(steps.size(), 9u);
+  ASSERT_EQ(steps.size(), 10u);
   for (auto& s : steps) {
-    for (int k = 0; k < 2; ++k) {  // a step must be repeatable from its saved state
+    for (int k = 0; k < 3; ++k) {  // a step must be repeatable from its saved state
       s->restore();
+      if (k == 2) s->run_on_a_copy();  // --cold-split: leaves the state run() uses as restored
       std::size_t allocations = 0;
       {
         const test::AllocationScope scope;

@@ -175,6 +175,22 @@ std::string markdown(const Report& r) {
       m += "| " + s.name + " | " + instr + " | " + a8 + " |\n";
     }
   }
+  if (r.timed && std::any_of(r.steps.begin(), r.steps.end(),
+                             [](const StepResult& s) { return s.cold_code_warm && s.warm && s.cold; })) {
+    m += "\nCold penalty split (`--cold-split`): medians in us; *code warm* = after the flush the "
+         "step ran once, untimed, on a copy of its state, so its code and inputs are in the caches "
+         "and its state is not.\n\n"
+         "| step | warm | cold | cold, code warm | share of the cold penalty that is code |\n"
+         "|---|---:|---:|---:|---:|\n";
+    for (const auto& s : r.steps) {
+      if (!s.cold_code_warm || !s.warm || !s.cold) continue;
+      const double penalty = s.cold->median_us - s.warm->median_us;
+      const double code = s.cold->median_us - s.cold_code_warm->median_us;
+      m += "| " + s.name + " | " + fixed(s.warm->median_us, 1) + " | " + fixed(s.cold->median_us, 1) +
+           " | " + fixed(s.cold_code_warm->median_us, 1) + " | " +
+           (penalty > 0.0 ? fixed(100.0 * code / penalty, 0) + " %" : std::string("-")) + " |\n";
+    }
+  }
   m += "\nTimes in microseconds. Steps:\n\n";
   for (const auto& s : r.steps) m += "- `" + s.name + "`: " + s.what + "\n";
   if (r.timed) {
@@ -221,8 +237,9 @@ std::string json(const Report& r) {
       j.value("median_us", s.worst_median_us());
       j.value("p99_us", s.worst_p99_us());
       j.value("max_us", s.worst_max_us());
-      for (const auto* mode : {"warm", "cold"}) {
-        const auto& t = std::string(mode) == "warm" ? s.warm : s.cold;
+      for (const auto* mode : {"warm", "cold", "cold_code_warm"}) {
+        const std::string name = mode;
+        const auto& t = name == "warm" ? s.warm : name == "cold" ? s.cold : s.cold_code_warm;
         if (!t) continue;
         j.begin_object(mode);
         j.value("runs", t->runs);

@@ -31,6 +31,9 @@ std::string a8_assumptions(bool float_scalar);
 struct StepResult {
   std::string name, what;
   std::optional<TimeSummary> warm, cold;
+  /// --cold-split: after the flush the step ran once on a copy of its state
+  /// (code warm, its state cold); not part of the worst-case figures.
+  std::optional<TimeSummary> cold_code_warm;
   std::optional<std::uint64_t> instructions;
   std::size_t allocations = 0;  ///< operator new calls inside the timed sections, all runs
 

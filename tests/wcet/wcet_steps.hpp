@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/wcet/wcet_rig.hpp"
@@ -26,6 +27,10 @@ class Step {
 
   virtual void restore() = 0;  ///< untimed: back to the prepared state
   virtual void run() = 0;      ///< timed
+  /// Untimed (--cold-split): the step once on a second copy of its prepared
+  /// state, elsewhere in memory. After a cache flush this brings the code
+  /// (and the inputs) back into the caches but not the state run() uses.
+  virtual void run_on_a_copy() = 0;
   /// Empty when the last run did what the step claims, else why not.
   [[nodiscard]] virtual std::string verify() const = 0;
 
@@ -68,6 +73,14 @@ class FilterStep final : public Step {
 
   void restore() override {
     *work_ = *saved_;
+    refused_ = 0;
+  }
+
+  void run_on_a_copy() override {
+    *copy_ = *saved_;
+    std::swap(work_, copy_);
+    run();
+    std::swap(work_, copy_);
     refused_ = 0;
   }
 
@@ -125,7 +138,7 @@ class FilterStep final : public Step {
   }
 
  private:
-  std::unique_ptr<Filter> saved_, work_;
+  std::unique_ptr<Filter> saved_, work_, copy_ = std::make_unique<Filter>(*saved_);
   StepInputs inputs_;
   ExpectedEffect expected_;
   int refused_ = 0;
@@ -166,6 +179,14 @@ class DeltaPoseUpdateStep final : public Step {
     status_ = math::UpdateStatus::kNumericalFailure;
   }
 
+  void run_on_a_copy() override {
+    *copy_ = *saved_;
+    std::swap(work_, copy_);
+    run();
+    std::swap(work_, copy_);
+    status_ = math::UpdateStatus::kNumericalFailure;
+  }
+
   void run() override {
     const auto model = estimation::delta_pose_model<double>(
         pose1_, pose2_, extrinsics_, measurement_.p_c1_c2, measurement_.q_c1_c2);
@@ -187,7 +208,7 @@ class DeltaPoseUpdateStep final : public Step {
   }
 
  private:
-  std::unique_ptr<Cov> saved_, work_;
+  std::unique_ptr<Cov> saved_, work_, copy_ = std::make_unique<Cov>(*saved_);
   std::unique_ptr<math::MeasurementRows<S, estimation::kStateCapacity>> h_;
   std::unique_ptr<Eigen::Matrix<S, estimation::kStateCapacity, 1>> delta_;
   estimation::DeltaPose measurement_;
