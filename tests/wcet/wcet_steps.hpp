@@ -356,6 +356,12 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     in.delta_poses.push_back(rig.delta_pose(f, c2, newest, {c2, c1, newest}));
     return in;
   };
+  ExpectedEffect worst;  // what both worst cycles do: the trigger's clone, the eviction, the updates
+  worst.counters.predictions = 1;
+  worst.counters.clones_taken = 1;
+  worst.counters.clones_evicted = 1;
+  worst.counters.clones_marginalized = 1;
+  worst.counters.delta_pose_updates = 2;
   {
     State st = prfs_at_peak.copy();
     const std::uint64_t newest = Rig::newest_clone_seq(st);
@@ -365,13 +371,8 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     rig.cycle(st, false);  // clones the reference pose, queues the augmentation
     rig.feed_imu(*st.filter, k - 1);
     StepInputs in = worst_inputs(st, newest);
-    ExpectedEffect e;
-    e.counters.predictions = 1;
-    e.counters.clones_taken = 1;
-    e.counters.clones_evicted = 1;
-    e.counters.clones_marginalized = 1;
+    ExpectedEffect e = worst;
     e.counters.switches = 1;
-    e.counters.delta_pose_updates = 2;
     e.slots = estimation::kMaxSlots - 1;
     e.states = estimation::kStateCapacity - estimation::kSlotSize;
     add("worst_cycle",
@@ -387,14 +388,9 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     rig.cycle(st, false);  // queues the augmentation
     rig.feed_imu(*st.filter, k - 1);
     StepInputs in = worst_inputs(st, newest);
-    ExpectedEffect e;
-    e.counters.predictions = 1;
-    e.counters.clones_taken = 1;
-    e.counters.clones_evicted = 1;
-    e.counters.clones_marginalized = 1;
+    ExpectedEffect e = worst;
     e.counters.prfs_augmented = 1;
     e.counters.prfs_dropped = 1;
-    e.counters.delta_pose_updates = 2;
     add("worst_cycle_augmentation",
         "one cycle at 99 states: strapdown step + trigger (clone, eviction) + PRF augmentation "
         "(drop at the peak) + prediction + two 6-D delta-pose updates",
