@@ -4,6 +4,9 @@
 // the dense reference in tests). Every structural operation - propagation,
 // cloning at camera triggers, marginalization, PRF augmentation, reference
 // switching - is one generalized prediction; measurements are Bierman updates.
+// Work per cycle is bounded: at most max_updates_per_cycle measurements, and
+// a PRF augmentation never in the prediction of a reference switch (it waits
+// one cycle).
 //
 // Use: initialize(); then feed add_imu / add_trigger / add_delta_pose /
 // add_prf / add_baro in time order and call cycle() at the filter rate. Inputs
