@@ -226,6 +226,7 @@ class LrIns {
   struct PendingAugmentation {
     PrfObservation observation;
     int clone_slot = 0;
+    bool waited = false;  ///< for a switch: it goes before the next one
   };
   enum class Outcome { kApplied, kRejected, kWait };
   using Measurement = std::variant<DeltaPose, PrfObservation, BaroSample>;

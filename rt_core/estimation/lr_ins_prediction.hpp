@@ -164,13 +164,15 @@ void LrIns<S, Cov>::cycle() {
   std::array<bool, kMaxSlots> keep{};
   int accepted = 0;
   bool pose_clone = switch_ && switch_->wants_pose_clone();
-  const bool switching = switch_ && switch_->ready();
   // Bounded work per cycle: a PRF augmentation never shares a prediction with
   // a reference switch. It waits one cycle (its clone held, its observation
-  // relative to the clone, so the new frame changes nothing in it): the
-  // worst cycle is a switch with a trigger and the updates, not also an
-  // augmentation with a PRF drop (tests/wcet).
-  const bool augmenting = augmentation_ && !switching;
+  // relative to the clone, so the new frame changes nothing in it); one that
+  // has waited goes first and the next switch waits a cycle instead, so
+  // neither starves. The worst cycle is a switch with a trigger and the
+  // updates, not also an augmentation with a PRF drop (tests/wcet).
+  const bool switch_ready = switch_ && switch_->ready();
+  const bool augmenting = augmentation_ && (!switch_ready || augmentation_->waited);
+  const bool switching = switch_ready && !augmenting;
   plan_slots(triggers_due, augmenting, pose_clone, keep, accepted);
   std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
   std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
@@ -307,6 +309,7 @@ void LrIns<S, Cov>::cycle() {
   t_predicted_ns_ = t_imu_ns_;
   if (augmentation_) {  // waited: its clone (held above) has a new place
     const PrfObservation& obs = augmentation_->observation;
+    augmentation_->waited = true;
     if (const auto cs = clone_slot(obs.line, obs.seq)) {
       augmentation_->clone_slot = *cs;
     } else {

@@ -260,6 +260,47 @@ TEST_F(Switch, APrfAugmentationWaitsForTheCycleAfterASwitchAndLosesNothing) {
   EXPECT_LT(attitude_difference(prf.q_nav, t.orientation(prf_old_frame.q_nav)).norm(), 1e-9);
 }
 
+TEST_F(Switch, AnAugmentationThatWaitedGoesBeforeTheNextSwitch) {
+  start(make_options(1, true));
+  // A first sighting from the newest clone of the camera line; processed in
+  // the cycle it is fed, augmented in the next prediction.
+  const auto sight = [&](std::uint32_t landmark, const SlotPose<double>& pose) {
+    for (int i = 0; i < f_->slot_count(); ++i) {
+      const auto& z = f_->slot(i);
+      if (z.kind != SlotKind::kClone || z.line != kLine0) continue;
+      EXPECT_FALSE(f_->add_prf(sim_->prf_observation(landmark, pose, z.line, z.seq,
+                                                     pose_covariance(0.02, 0.01), true)));
+      f_->cycle();
+      return;
+    }
+    ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
+  };
+  sight(3, SlotPose<double>{Vec3(1.5, -2.0, 0.2), euler_q(-0.1, 0.2, 1.1)});
+  f_->cycle();
+  ASSERT_TRUE(f_->prf_slot(3));  // PRFs 1 and 3: both slots taken
+  sight(2, SlotPose<double>{Vec3(-1.0, 2.0, 0.3), euler_q(0.1, 0.05, -0.4)});
+  const LrInsCounters c0 = f_->counters();
+
+  EXPECT_FALSE(f_->request_switch_to_prf(1, SwitchRotation::kYawOnly));
+  f_->cycle();  // the switch; the augmentation waits
+  EXPECT_EQ(f_->counters().switches, c0.switches + 1);
+  EXPECT_EQ(f_->counters().prfs_augmented, c0.prfs_augmented);
+
+  EXPECT_FALSE(f_->request_switch_to_prf(3, SwitchRotation::kYawOnly));
+  f_->cycle();  // the augmentation that waited; this switch waits
+  EXPECT_EQ(f_->counters().prfs_augmented, c0.prfs_augmented + 1);
+  EXPECT_EQ(f_->counters().prfs_dropped, c0.prfs_dropped);  // PRF 1 left with the first switch
+  EXPECT_EQ(f_->counters().switches, c0.switches + 1);
+  EXPECT_TRUE(f_->prf_slot(2));
+  EXPECT_TRUE(f_->prf_slot(3));
+
+  f_->cycle();  // the switch that waited
+  EXPECT_EQ(f_->counters().switches, c0.switches + 2);
+  EXPECT_FALSE(f_->prf_slot(3));
+  EXPECT_EQ(f_->reference_landmark(), std::optional<std::uint32_t>(3));
+  EXPECT_EQ(f_->rejections().total(), 0u);
+}
+
 TEST_F(Switch, IntoCurrentPoseYawOnly) {
   start(make_options(1, true));
   const Snapshot pre = snapshot(*f_);
