@@ -9,6 +9,8 @@
 
 #include <cstdio>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <thread>
 #include <string>
@@ -123,6 +125,45 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
   // drift reaches about 1 m in 10 s with this IMU).
   EXPECT_GT(number_after(report, "samples"), 50.0);
   EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+}
+
+// The board's [camera] mounts the simulated camera and gives the filter its
+// extrinsics: with a camera looking down and off-centre (not the default
+// forward camera), the delta poses still agree with the filter's model.
+TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
+  const std::string dir = ::testing::TempDir() + "/navbox_rt_camera_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir + "/pc-sim");
+  std::string board = read_file(NAVBOX_BOARDS "/pc-sim/board.conf");
+  const auto replace_line = [&](const std::string& key, const std::string& value) {
+    const auto at = board.find("\n" + key + " = ");
+    ASSERT_NE(at, std::string::npos) << key;
+    board.replace(at + 1, board.find('\n', at + 1) - at - 1, key + " = " + value);
+  };
+  replace_line("p_body_cam_m", "0.05, -0.04, -0.06");
+  // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
+  replace_line("q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0");
+  {
+    std::ofstream out(dir + "/pc-sim/board.conf");
+    out << board;
+  }
+  const std::string domain = std::to_string(100 + (getpid() + 23) % 100);
+  const std::string json = dir + "/report.json";
+  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
+  ASSERT_GT(vo, 0);
+  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", dir + "/pc-sim", "--duration", "8", "--domain", domain,
+                          "--loopback", "--quiet", "--best-effort", "--json", json});
+  ASSERT_GT(rt, 0);
+  const int rt_exit = wait_exit(rt);
+  kill(vo, SIGTERM);
+  (void)wait_exit(vo);
+  ASSERT_EQ(rt_exit, 0);
+  const std::string report = read_file(json);
+  ASSERT_FALSE(report.empty());
+  EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
+  EXPECT_EQ(number_after(report, "rejected"), 0.0);
+  EXPECT_EQ(report.find("\"gate_outlier\""), std::string::npos) << "delta poses against the wrong extrinsics fail the gate";
+  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
