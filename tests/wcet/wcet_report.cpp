@@ -115,13 +115,6 @@ double StepResult::best_min_us() const {
   return warm ? warm->min_us : cold ? cold->min_us : 0.0;
 }
 
-const StepResult* Report::step(const std::string& name) const {
-  for (const auto& s : steps) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
 const StepResult* Report::worst_cycle() const {
   const StepResult* worst = nullptr;
   const auto size = [&](const StepResult& s) {

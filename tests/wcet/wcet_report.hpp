@@ -62,7 +62,6 @@ struct Report {
   std::string build_type;
   std::vector<StepResult> steps;
 
-  [[nodiscard]] const StepResult* step(const std::string& name) const;
   /// Of the steps named worst_cycle*, the one with the largest maximum time
   /// (untimed: the most instructions); nullptr if there is none.
   [[nodiscard]] const StepResult* worst_cycle() const;
