@@ -3,7 +3,10 @@
 #include "hal/mock/world/filter_imu_noise.hpp"
 
 namespace navbox::app {
+namespace {
 
+/// The board's camera extrinsics; the quaternion (unit to 1e-3, the board
+/// reader's rule) is normalized.
 estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c) {
   estimation::CameraExtrinsics e;
   e.p_body_cam = Eigen::Vector3d(c.p_body_cam_m[0], c.p_body_cam_m[1], c.p_body_cam_m[2]);
@@ -11,6 +14,8 @@ estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c) {
   e.q_body_cam = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
   return e;
 }
+
+}  // namespace
 
 std::optional<estimation::ImuNoiseDensities> imu_noise(board::ImuModel model) {
   switch (model) {

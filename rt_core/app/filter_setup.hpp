@@ -10,10 +10,6 @@
 
 namespace navbox::app {
 
-/// The board's camera extrinsics; the quaternion (unit to 1e-3, the board
-/// reader's rule) is normalized.
-[[nodiscard]] estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c);
-
 /// The data-sheet noise of the board's IMU as the filter models it; empty for
 /// a part navbox has no driver for (drivers/adis164xx drives the
 /// ADIS16400/16405/16407; the ADIS1647x register map is another driver).

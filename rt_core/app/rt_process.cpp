@@ -160,7 +160,8 @@ int run_rt_process(const RtOptions& options) {
 
   lx::LinuxClock clock;
   auto channels = std::make_unique<RtChannels>();
-  const estimation::CameraExtrinsics camera = camera_extrinsics(*b.camera);
+  // The filter and, on pc-sim, the simulated camera use the board's extrinsics.
+  const estimation::LrInsOptions filter_opts = filter_options(b);
 
   // --- devices -----------------------------------------------------------------------------
   std::unique_ptr<PcSimHardware> hardware;
@@ -179,7 +180,7 @@ int run_rt_process(const RtOptions& options) {
     p.camera_rate_hz = b.trigger->camera_rate_hz;
     p.trigger_line = b.trigger->gpio_lines.front();
     p.data_ready_line = b.imu->data_ready ? b.imu->data_ready->line : 1;
-    p.camera = camera;
+    p.camera = filter_opts.camera;
     p.mission = mission;
     hardware = std::make_unique<PcSimHardware>(p);
     imu_spi = &hardware->imu_spi();
@@ -244,7 +245,7 @@ int run_rt_process(const RtOptions& options) {
   }
 
   // --- the filter --------------------------------------------------------------------------
-  auto filter = std::make_unique<RtFilter>(filter_options(b));
+  auto filter = std::make_unique<RtFilter>(filter_opts);
   estimation::InitialSigmas sigma;
   FilterTaskOptions filter_task_options;
   filter_task_options.period_ns = period_ns(b.thread("filter").period_s);

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <pwd.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -59,6 +60,26 @@ inline int wait_exit(pid_t pid) {
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+/// Exit statuses of a navbox-rt run beside a navbox-vo (`--source sim`).
+struct RunWithVo {
+  int rt = -1;  ///< -1: a process did not start
+  int vo = -1;
+};
+
+/// Runs navbox-rt (rt_args, its executable first) to its end beside
+/// `vo_exe --source sim` on the same DDS domain, then stops the VO with SIGTERM.
+inline RunWithVo run_with_vo(const std::string& vo_exe, const std::string& domain,
+                             const std::vector<std::string>& rt_args) {
+  RunWithVo r;
+  const pid_t vo = spawn({vo_exe, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
+  if (vo <= 0) return r;
+  const pid_t rt = spawn(rt_args);
+  if (rt > 0) r.rt = wait_exit(rt);
+  kill(vo, SIGTERM);
+  r.vo = wait_exit(vo);
+  return r;
 }
 
 inline std::string read_file(const std::string& path) {

@@ -91,16 +91,11 @@ TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
 TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
   const std::string domain = std::to_string(100 + getpid() % 100);
   const std::string json = ::testing::TempDir() + "/navbox_rt_" + domain + ".json";
-  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
-  ASSERT_GT(vo, 0);
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "11", "--domain", domain,
-                          "--loopback", "--quiet", "--best-effort", "--json", json});
-  ASSERT_GT(rt, 0);
-  const int rt_exit = wait_exit(rt);
-  kill(vo, SIGTERM);
-  const int vo_exit = wait_exit(vo);
-  ASSERT_EQ(rt_exit, 0);
-  EXPECT_EQ(vo_exit, 0) << "navbox-vo must exit cleanly on SIGTERM";
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration",
+                                                        "11", "--domain", domain, "--loopback", "--quiet",
+                                                        "--best-effort", "--json", json});
+  ASSERT_EQ(run.rt, 0);
+  EXPECT_EQ(run.vo, 0) << "navbox-vo must exit cleanly on SIGTERM";
 
   const std::string report = read_file(json);
   ASSERT_FALSE(report.empty());
@@ -148,15 +143,10 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   }
   const std::string domain = std::to_string(100 + (getpid() + 23) % 100);
   const std::string json = dir + "/report.json";
-  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
-  ASSERT_GT(vo, 0);
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", dir + "/pc-sim", "--duration", "8", "--domain", domain,
-                          "--loopback", "--quiet", "--best-effort", "--json", json});
-  ASSERT_GT(rt, 0);
-  const int rt_exit = wait_exit(rt);
-  kill(vo, SIGTERM);
-  (void)wait_exit(vo);
-  ASSERT_EQ(rt_exit, 0);
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", dir + "/pc-sim", "--duration", "8",
+                                                        "--domain", domain, "--loopback", "--quiet", "--best-effort",
+                                                        "--json", json});
+  ASSERT_EQ(run.rt, 0);
   const std::string report = read_file(json);
   ASSERT_FALSE(report.empty());
   EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
@@ -169,15 +159,10 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
 TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
   const std::string domain = std::to_string(100 + (getpid() + 7) % 100);
   const std::string json = ::testing::TempDir() + "/navbox_rt_hop_" + domain + ".json";
-  const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
-  ASSERT_GT(vo, 0);
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
-                          "--loopback", "--quiet", "--best-effort", "--json", json});
-  ASSERT_GT(rt, 0);
-  const int rt_exit = wait_exit(rt);
-  kill(vo, SIGTERM);
-  (void)wait_exit(vo);
-  ASSERT_EQ(rt_exit, 0);
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission",
+                                                        "hop", "--domain", domain, "--loopback", "--quiet",
+                                                        "--best-effort", "--json", json});
+  ASSERT_EQ(run.rt, 0);
   const std::string report = read_file(json);
   ASSERT_FALSE(report.empty());
   EXPECT_NE(report.find("\"complete\": true"), std::string::npos) << report;
