@@ -443,4 +443,11 @@ AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, estimation::ImuSample& 
   return AdisReadResult::kOk;
 }
 
+bool Adis164xx::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {
+  AdisSampleInfo info;
+  if (read_sample(t_ns, out, info) != AdisReadResult::kOk) return false;
+  pressure_mbar = info.pressure_mbar;
+  return true;
+}
+
 }  // namespace navbox::drivers

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "drivers/adis164xx/adis164xx_part.hpp"
+#include "drivers/imu_driver.hpp"
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
 #include "hal/interfaces/status.hpp"
@@ -79,7 +80,7 @@ struct AdisCounters {
   [[nodiscard]] std::uint64_t rejected() const { return reads - ok; }
 };
 
-class Adis164xx {
+class Adis164xx final : public ImuDriver {
  public:
   /// device_name: for messages only (e.g. "/dev/spidev1.0").
   Adis164xx(hal::SpiDevice& spi, hal::Clock& clock, const char* device_name = "the SPI device");
@@ -97,6 +98,8 @@ class Adis164xx {
   /// the result is kOk (out.t_ns = t_ns: the data-ready edge or the imu
   /// thread's wake time). info is always written. RT-safe.
   AdisReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, AdisSampleInfo& info);
+  bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
+  [[nodiscard]] const char* part_name() const override { return part_ ? part_->name : "IMU"; }
 
   [[nodiscard]] const AdisCounters& counters() const { return counters_; }
   [[nodiscard]] const AdisPartInfo* part() const { return part_; }

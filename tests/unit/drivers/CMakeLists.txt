@@ -1,5 +1,5 @@
 # Driver tests: the real drivers against the mock devices. One folder each.
-foreach(driver adis164xx camera_trigger autopilot_can)
+foreach(driver adis164xx adis16470 camera_trigger autopilot_can)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${driver}/CMakeLists.txt)
     add_subdirectory(${driver})
   endif()

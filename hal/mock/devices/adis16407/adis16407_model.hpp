@@ -30,6 +30,7 @@
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
 #include "hal/mock/devices/adis16407/adis16407_fault.hpp"
+#include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 
 namespace navbox::sim {
 
@@ -49,7 +50,7 @@ struct Adis16407ModelCounters {
   std::uint64_t unmodelled_commands = 0;
 };
 
-class Adis16407Model final : public hal::SpiDevice {
+class Adis16407Model final : public SimulatedImuChip {
  public:
   struct Options {
     std::uint16_t other_product_id = 0x4040;  ///< answered under kWrongProductId (ADIS16448)
@@ -78,11 +79,11 @@ class Adis16407Model final : public hal::SpiDevice {
   /// latched in DIAG_STAT when beyond the rated range (±75/150/300 °/s by
   /// SENS_AVG, ±18 g).
   void set_measurement(std::int64_t t_ns, const Eigen::Vector3d& omega_body_radps,
-                       const Eigen::Vector3d& f_body_mps2, double temperature_c);
+                       const Eigen::Vector3d& f_body_mps2, double temperature_c) override;
   void set_magnetic_field_gauss(const Eigen::Vector3d& b_body_gauss) {
     b_body_gauss_ = b_body_gauss;
   }
-  void set_pressure_mbar(double p_mbar) { pressure_mbar_ = p_mbar; }
+  void set_pressure_mbar(double p_mbar) override { pressure_mbar_ = p_mbar; }
   /// Supply voltage seen by the chip (SUPPLY_OUT and the DIAG_STAT supply bits).
   void set_supply_v(double v) { supply_v_ = v; }
 
@@ -97,7 +98,7 @@ class Adis16407Model final : public hal::SpiDevice {
   /// Internal sample rate set by SMPL_PRD [Hz] and its period [ns]: the
   /// simulation calls set_measurement at this rate.
   [[nodiscard]] double sample_rate_hz() const;
-  [[nodiscard]] std::int64_t sample_period_ns() const;
+  [[nodiscard]] std::int64_t sample_period_ns() const override;
   /// Low-power mode (SMPL_PRD >= 0x0A or time base 1): 75 µs stall, 300 kHz SCLK.
   [[nodiscard]] bool low_power_mode() const;
   [[nodiscard]] std::uint32_t required_stall_us() const;
