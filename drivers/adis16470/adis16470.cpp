@@ -327,10 +327,13 @@ Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, estimation::ImuSam
   identical_run_ = identical ? identical_run_ + 1 : 1;
   if (identical_run_ >= config_.stuck_identical_samples) return reject(Adis16470ReadResult::kStuck, info);
 
+  // Each OUT word is the upper half of a 32-bit two's complement value: the
+  // value floored to whole LSB. Half an LSB centres it (else a bias of
+  // -0.05 °/s and -0.6 mg).
   out.t_ns = t_ns;
   for (int a = 0; a < 3; ++a) {
-    out.omega_body_radps[a] = v[static_cast<std::size_t>(a)] * kGyroRadpsPerLsb;
-    out.f_body_mps2[a] = v[static_cast<std::size_t>(a + 3)] * kAccelMps2PerLsb;
+    out.omega_body_radps[a] = (v[static_cast<std::size_t>(a)] + 0.5) * kGyroRadpsPerLsb;
+    out.f_body_mps2[a] = (v[static_cast<std::size_t>(a + 3)] + 0.5) * kAccelMps2PerLsb;
   }
   ++counters_.ok;
   info.result = Adis16470ReadResult::kOk;

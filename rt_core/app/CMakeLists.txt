@@ -6,6 +6,7 @@ add_library(navbox_rt_app STATIC
   filter_setup.cpp
   filter_task.cpp
   health_report.cpp
+  imu_setup.cpp
   imu_task.cpp
   link_task.cpp
   mission_flight.cpp
@@ -18,8 +19,8 @@ add_library(navbox_rt_app STATIC
   world_task.cpp)
 target_link_libraries(navbox_rt_app PUBLIC
   navbox_rt_core navbox_hal navbox_hal_linux navbox_board
-  navbox_driver_adis164xx navbox_driver_camera_trigger navbox_driver_autopilot_can
-  navbox_mock_adis16407 navbox_mock_gpio navbox_mock_can navbox_sim_world navbox_sim_missions
+  navbox_driver_adis164xx navbox_driver_adis16470 navbox_driver_camera_trigger navbox_driver_autopilot_can
+  navbox_mock_adis16407 navbox_mock_adis16470 navbox_mock_gpio navbox_mock_can navbox_sim_world navbox_sim_missions
   navbox_flight_control
   navbox_link Threads::Threads)
 navbox_target_defaults(navbox_rt_app)

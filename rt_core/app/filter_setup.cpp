@@ -17,21 +17,17 @@ estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c) {
 
 }  // namespace
 
-std::optional<estimation::ImuNoiseDensities> imu_noise(board::ImuModel model) {
-  switch (model) {
-    case board::ImuModel::kAdis16407:
-      // The ADIS16407 data sheet's figures (hal/mock/world/imu_noise.cpp
-      // documents them and their conversion); the simulated chip uses the same.
-      return sim::filter_imu_noise(sim::ImuNoise::adis16407());
-    case board::ImuModel::kAdis16470:
-      return std::nullopt;
-  }
-  return std::nullopt;
+sim::ImuNoise imu_datasheet_noise(board::ImuModel model) {
+  return model == board::ImuModel::kAdis16470 ? sim::ImuNoise::adis16470() : sim::ImuNoise::adis16407();
+}
+
+estimation::ImuNoiseDensities imu_noise(board::ImuModel model) {
+  return sim::filter_imu_noise(imu_datasheet_noise(model));
 }
 
 estimation::LrInsOptions filter_options(const board::BoardConfig& b) {
   estimation::LrInsOptions o;
-  o.imu = *imu_noise(b.imu->model);
+  o.imu = imu_noise(b.imu->model);
   o.camera = camera_extrinsics(*b.camera);
   o.odometry[0].line = b.trigger->gpio_lines.front();
   o.odometry[0].max_delay_s = b.filter->odometry_max_delay_s;

@@ -3,19 +3,19 @@
 // odometry line and limits ([trigger], [filter]).
 #pragma once
 
-#include <optional>
-
 #include "hal/board/board_config.hpp"
+#include "hal/mock/world/imu_noise.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 
 namespace navbox::app {
 
-/// The data-sheet noise of the board's IMU as the filter models it; empty for
-/// a part navbox has no driver for (drivers/adis164xx drives the
-/// ADIS16400/16405/16407; the ADIS1647x register map is another driver).
-[[nodiscard]] std::optional<estimation::ImuNoiseDensities> imu_noise(board::ImuModel model);
+/// The data-sheet noise of the board's IMU (hal/mock/world/imu_noise.cpp
+/// documents the figures); the simulated chip of pc-sim uses the same.
+[[nodiscard]] sim::ImuNoise imu_datasheet_noise(board::ImuModel model);
+/// The same as the filter models it.
+[[nodiscard]] estimation::ImuNoiseDensities imu_noise(board::ImuModel model);
 
-/// The LR-INS options of an RT board whose IMU imu_noise() knows.
+/// The LR-INS options of an RT board.
 [[nodiscard]] estimation::LrInsOptions filter_options(const board::BoardConfig& b);
 
 }  // namespace navbox::app

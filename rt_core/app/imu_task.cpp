@@ -4,7 +4,7 @@
 
 namespace navbox::app {
 
-ImuTask::ImuTask(drivers::Adis164xx& imu, hal::GpioEdgeInput* data_ready, hal::Clock& clock,
+ImuTask::ImuTask(drivers::ImuDriver& imu, hal::GpioEdgeInput* data_ready, hal::Clock& clock,
                  RtChannels& channels, const ImuTaskOptions& options, const estimation::FilterSnapshot& initial)
     : imu_(imu),
       data_ready_(data_ready),
@@ -57,8 +57,8 @@ void ImuTask::run() {
 
 void ImuTask::step(std::int64_t t_ns) {
   estimation::ImuSample sample;
-  drivers::AdisSampleInfo info;
-  if (imu_.read_sample(t_ns, sample, info) != drivers::AdisReadResult::kOk) {
+  double pressure_mbar = 0.0;
+  if (!imu_.read_imu(t_ns, sample, pressure_mbar)) {
     bump(counters_.samples_rejected);
     return;
   }
@@ -77,7 +77,7 @@ void ImuTask::step(std::int64_t t_ns) {
     fast.a_nav_mps2 = estimation::measured_acceleration_nav(fast.x, sample.f_body_mps2, predictor_.gravity_nav());
     channels_.fast_state.write(fast);
   }
-  publish_altitude(t_ns, info.pressure_mbar);
+  publish_altitude(t_ns, pressure_mbar);
   if (!channels_.imu_samples.try_push(sample)) channels_.imu_samples_drops.count();
 }
 

@@ -1,15 +1,15 @@
 // The imu thread (DESIGN.md "Threads", highest priority): wakes on the IMU's
 // data-ready edge (or every period when the board has no data-ready line),
-// reads one sample with the ADIS164xx driver, validates it (the driver's
+// reads one sample with the board's IMU driver, validated (the driver's
 // counted rejections), runs one strapdown step of the output predictor,
 // publishes the 1 kHz direct state through a seqlock and hands the sample to
 // the filter thread, and the barometric altitude of the chip's pressure
-// sensor (ADIS16407) to the control thread. Never allocates or blocks on anything but its device.
+// sensor (ADIS16407; the ADIS16470 has none) to the control thread. Never allocates or blocks on anything but its device.
 #pragma once
 
 #include <cstdint>
 
-#include "drivers/adis164xx/adis164xx.hpp"
+#include "drivers/imu_driver.hpp"
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/gpio_edge_input.hpp"
 #include "rt_core/app/rt_channels.hpp"
@@ -34,22 +34,20 @@ struct ImuTaskCounters {
 class ImuTask {
  public:
   /// data_ready: nullptr polls every period on `clock`.
-  ImuTask(drivers::Adis164xx& imu, hal::GpioEdgeInput* data_ready, hal::Clock& clock, RtChannels& channels,
+  ImuTask(drivers::ImuDriver& imu, hal::GpioEdgeInput* data_ready, hal::Clock& clock, RtChannels& channels,
           const ImuTaskOptions& options, const estimation::FilterSnapshot& initial);
 
   static void body(void* self) { static_cast<ImuTask*>(self)->run(); }
 
   [[nodiscard]] TaskStats& stats() { return stats_; }
   [[nodiscard]] const ImuTaskCounters& counters() const { return counters_; }
-  /// Read the driver's counters only after the thread has finished.
-  [[nodiscard]] const drivers::AdisCounters& driver_counters() const { return imu_.counters(); }
 
  private:
   void run();
   void step(std::int64_t t_ns);
   static void bump(std::atomic<std::uint64_t>& c) { c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed); }
 
-  drivers::Adis164xx& imu_;
+  drivers::ImuDriver& imu_;
   hal::GpioEdgeInput* data_ready_;
   hal::Clock& clock_;
   RtChannels& channels_;

@@ -2,9 +2,12 @@
 
 #include <array>
 
+#include "hal/mock/devices/adis16407/adis16407_model.hpp"
+#include "hal/mock/devices/adis16470/adis16470_model.hpp"
 #include "hal/mock/world/camera_geometry.hpp"
 #include "hal/mock/world/seed_streams.hpp"
 #include "rt_core/control/autopilot_setpoint.hpp"
+#include "rt_core/app/filter_setup.hpp"
 #include "rt_core/estimation/barometric_height.hpp"
 
 namespace navbox::app {
@@ -14,6 +17,11 @@ constexpr double kTemperatureC = 25.0;
 
 std::array<mock::GpioLineConfig, 1> one_line(std::uint32_t line) {
   return {mock::GpioLineConfig{line, mock::EdgeDetection::kRising}};
+}
+
+std::unique_ptr<sim::SimulatedImuChip> make_chip(board::ImuModel model) {
+  if (model == board::ImuModel::kAdis16470) return std::make_unique<sim::Adis16470Model>();
+  return std::make_unique<sim::Adis16407Model>();
 }
 }  // namespace
 
@@ -41,10 +49,11 @@ PcSimHardware::PcSimHardware(const PcSimOptions& options)
     : options_(options),
       truth_(options.mission ? PcSimTruth(options.seed, options.imu_rate_hz, *options.mission)
                              : PcSimTruth(options.seed, options.imu_rate_hz, options.start_s)),
-      imu_model_(sim::ImuNoise::adis16407(), options.imu_rate_hz, sim::derive_seed(options.seed, 101)),
+      imu_model_(imu_datasheet_noise(options.imu_model), options.imu_rate_hz, sim::derive_seed(options.seed, 101)),
       camera_trigger_(sim::CameraTriggerOptions{options.trigger_line, options.camera_rate_hz,
                                                 truth_.state().t_ns + 50'000'000, 4096}),
-      imu_bus_(chip_),
+      chip_(make_chip(options.imu_model)),
+      imu_bus_(*chip_),
       data_ready_gpio_(one_line(options.data_ready_line), mock::TimeMode::kRealTime),
       trigger_gpio_(one_line(options.trigger_line), mock::TimeMode::kRealTime),
       can_(2, mock::MockCanBusOptions{mock::TimeMode::kRealTime, 64}),
@@ -64,7 +73,7 @@ void PcSimHardware::tick(RtChannels& channels) {
     pressure_mbar_ = estimation::barometric_pressure_mbar(b->height_m, kDatumPressure_mbar);
   }
   imu_bus_.publish({t_ns, m.omega_body_radps, m.f_body_mps2, pressure_mbar_});
-  data_ready_gpio_.inject_edge(t_ns, options_.data_ready_line, hal::Edge::kRising);  // the chip's DIO1
+  data_ready_gpio_.inject_edge(t_ns, options_.data_ready_line, hal::Edge::kRising);  // the chip's data-ready pin
 
   TruthSample sample;
   sample.t_ns = t_ns;

@@ -2,17 +2,18 @@
 // pc-sim the world lives inside navbox-rt, as in ArduPilot's SITL). One tick
 // per IMU sample period, run by the world thread in real time: the truth
 // (the thesis' 300 s flight, or with a mission the simulated quadrotor flown
-// by the autopilot's applied command, pc_sim_truth.hpp) advances one step, the simulated ADIS16407 gets the new
-// measurement and its pressure sensor the barometric pressure of the true
-// height (25 Hz, 0.3 m of noise) (its data-ready edge goes to the imu
-// thread's GPIO line), a
+// by the autopilot's applied command, pc_sim_truth.hpp) advances one step, the simulated IMU chip of the
+// board's model (ADIS16407 or ADIS16470) gets the new measurement with its
+// data-sheet noise, and the ADIS16407's pressure sensor the barometric
+// pressure of the true height (25 Hz, 0.3 m of noise) (the chip's data-ready
+// edge goes to the imu thread's GPIO line), a
 // camera exposure becomes an edge on the trigger GPIO line, and the true
 // camera pose of the exposure goes to the link thread for the simulated VO
 // process, and the simulated autopilot behind the mock CAN bus runs its
 // protocol (setpoints in, status and heartbeat out). Simulated time 0 is anchored at a monotonic time t0, so every
 // timestamp the RT threads see is a monotonic-clock time.
 //
-// The real drivers run above it: Adis164xx over the SPI device, the trigger
+// The real drivers run above it: the IMU driver over the SPI device, the trigger
 // capture over the GPIO line. Nothing here is used on a real board.
 #pragma once
 
@@ -21,7 +22,8 @@
 #include <memory>
 #include <optional>
 
-#include "hal/mock/devices/adis16407/adis16407_model.hpp"
+#include "hal/board/board_config.hpp"
+#include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 #include "hal/mock/devices/can/mock_can_bus.hpp"
 #include "hal/mock/devices/can/simulated_autopilot.hpp"
 #include "hal/mock/devices/gpio/mock_gpio_edge_input.hpp"
@@ -36,6 +38,7 @@ namespace navbox::app {
 
 struct PcSimOptions {
   std::uint64_t seed = 1;
+  board::ImuModel imu_model = board::ImuModel::kAdis16407;
   double imu_rate_hz = 1000.0;
   double camera_rate_hz = 9.5;
   std::uint32_t trigger_line = 0;
@@ -78,7 +81,7 @@ namespace navbox::app {
 
 class SimulatedImuBus final : public hal::SpiDevice {
  public:
-  explicit SimulatedImuBus(sim::Adis16407Model& chip) : chip_(chip) {}
+  explicit SimulatedImuBus(sim::SimulatedImuChip& chip) : chip_(chip) {}
   hal::Status configure(const hal::SpiConfig& config) override;
   hal::Status transfer(std::span<const hal::SpiSegment> segments) override;
   /// World thread: the chip's next internal sample.
@@ -87,7 +90,7 @@ class SimulatedImuBus final : public hal::SpiDevice {
  private:
   void apply_pending();
 
-  sim::Adis16407Model& chip_;
+  sim::SimulatedImuChip& chip_;
   executive::Seqlock<ChipSample> pending_;
   std::uint64_t applied_version_ = 0;
 };
@@ -118,7 +121,6 @@ class PcSimHardware {
   [[nodiscard]] hal::SpiDevice& imu_spi() { return imu_bus_; }
   [[nodiscard]] hal::GpioEdgeInput& imu_data_ready() { return data_ready_gpio_; }
   [[nodiscard]] hal::GpioEdgeInput& trigger_gpio() { return trigger_gpio_; }
-  [[nodiscard]] sim::Adis16407Model& imu_chip() { return chip_; }
   [[nodiscard]] mock::MockGpioEdgeInput& trigger_line() { return trigger_gpio_; }
   /// navbox's end of the CAN bus (the autopilot is the other end).
   [[nodiscard]] hal::CanBus& autopilot_bus() { return can_.endpoint(0); }
@@ -133,7 +135,7 @@ class PcSimHardware {
   PcSimTruth truth_;
   sim::ImuModel imu_model_;
   sim::CameraTrigger camera_trigger_;
-  sim::Adis16407Model chip_;
+  std::unique_ptr<sim::SimulatedImuChip> chip_;
   SimulatedImuBus imu_bus_;
   mock::MockGpioEdgeInput data_ready_gpio_;
   mock::MockGpioEdgeInput trigger_gpio_;

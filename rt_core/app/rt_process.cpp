@@ -11,7 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include "drivers/adis164xx/adis164xx.hpp"
 #include "drivers/autopilot_can/autopilot_link.hpp"
 #include "drivers/camera_trigger/camera_trigger_capture.hpp"
 #include "hal/board/board.hpp"
@@ -26,6 +25,7 @@
 #include "rt_core/app/filter_setup.hpp"
 #include "rt_core/app/filter_task.hpp"
 #include "rt_core/app/health_report.hpp"
+#include "rt_core/app/imu_setup.hpp"
 #include "rt_core/app/imu_task.hpp"
 #include "rt_core/app/link_task.hpp"
 #include "rt_core/app/mission_flight.hpp"
@@ -113,12 +113,6 @@ int run_rt_process(const RtOptions& options) {
                  b.name.c_str(), std::string(board::to_string(b.role)).c_str());
     return 2;
   }
-  if (!imu_noise(b.imu->model)) {
-    std::fprintf(stderr, "navbox-rt: board '%s' has an %s IMU; navbox's IMU driver (drivers/adis164xx) drives the "
-                 "ADIS16400/16405/16407 only, the ADIS1647x register map needs a driver of its own (not written yet)\n",
-                 b.name.c_str(), std::string(board::to_string(b.imu->model)).c_str());
-    return 2;
-  }
   const auto host_errors = board::check_against_host(b, lx::online_cpu_count());
   if (!host_errors.empty()) {
     for (const auto& e : host_errors) std::fprintf(stderr, "%s\n", board::format(e).c_str());
@@ -175,6 +169,7 @@ int run_rt_process(const RtOptions& options) {
   if (sim) {
     PcSimOptions p;
     p.seed = options.seed;
+    p.imu_model = b.imu->model;
     p.start_s = options.from_s;
     p.imu_rate_hz = b.imu->sample_rate_hz;
     p.camera_rate_hz = b.trigger->camera_rate_hz;
@@ -222,13 +217,11 @@ int run_rt_process(const RtOptions& options) {
   }
 
   // --- drivers -----------------------------------------------------------------------------
-  drivers::Adis164xx imu(*imu_spi, clock, b.imu->spi_device.c_str());
-  if (const hal::Status s = imu.probe(); !s) return start_failure("IMU probe", s, "is the ADIS164xx wired and powered?");
-  if (const hal::Status s = imu.self_test(); !s) return start_failure("IMU self test", s);
-  drivers::Adis164xxConfig imu_config;
-  imu_config.sample_rate_hz = b.imu->sample_rate_hz;
-  imu_config.data_ready_dio = b.imu->data_ready ? 1 : 0;
-  if (const hal::Status s = imu.configure(imu_config); !s) return start_failure("IMU configuration", s);
+  const ImuStart imu = start_imu(*b.imu, *imu_spi, clock);
+  if (!imu.driver) {
+    std::fprintf(stderr, "navbox-rt: %s\n", imu.error.c_str());
+    return 1;
+  }
 
   drivers::AutopilotLink autopilot(*can_bus);
   if (const hal::Status s = autopilot.start(); !s) return start_failure("autopilot link", s);
@@ -258,7 +251,7 @@ int run_rt_process(const RtOptions& options) {
   if (sim) {
     // The simulated world hands the filter its initial pose with an error
     // drawn from the initial covariance (SITL's "home"), as the scenarios do.
-    const sim::ImuNoise noise = sim::ImuNoise::adis16407();
+    const sim::ImuNoise noise = imu_datasheet_noise(b.imu->model);
     sigma.pos_m = 1e-3;
     sigma.vel_mps = 0.01;
     sigma.att_rad = 0.01;
@@ -273,7 +266,7 @@ int run_rt_process(const RtOptions& options) {
     }
   } else {
     StaticAlignment alignment;
-    if (const hal::Status s = align_at_rest(imu, clock, b.imu->sample_rate_hz, alignment); !s) {
+    if (const hal::Status s = align_at_rest(*imu.driver, clock, b.imu->sample_rate_hz, alignment); !s) {
       return start_failure("static alignment (keep the vehicle still at start-up)", s);
     }
     sigma = alignment.sigmas;
@@ -298,7 +291,7 @@ int run_rt_process(const RtOptions& options) {
   channels->companion_source = channels->watchdog.add_source("companion", 1'000'000'000, now_ns + 5'000'000'000);
 
   const board::ThreadConfig& imu_thread = b.thread("imu");
-  ImuTask imu_task(imu, data_ready, clock, *channels, {period_ns(imu_thread.period_s > 0 ? imu_thread.period_s : 1.0 / b.imu->sample_rate_hz)},
+  ImuTask imu_task(*imu.driver, data_ready, clock, *channels, {period_ns(imu_thread.period_s > 0 ? imu_thread.period_s : 1.0 / b.imu->sample_rate_hz)},
                    FilterTask::snapshot_of(*filter));
   TriggerTask trigger_task(capture, *trigger_gpio, clock, *channels, period_ns(1.0 / b.trigger->camera_rate_hz));
   FilterTask filter_task(*filter, clock, *channels, filter_task_options);

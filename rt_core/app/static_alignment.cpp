@@ -15,7 +15,7 @@ estimation::DirectState<double> level_state(const Eigen::Vector3d& f, const Eige
   return x;
 }
 
-hal::Status align_at_rest(drivers::Adis164xx& imu, hal::Clock& clock, double sample_rate_hz, StaticAlignment& out,
+hal::Status align_at_rest(drivers::ImuDriver& imu, hal::Clock& clock, double sample_rate_hz, StaticAlignment& out,
                           double duration_s) {
   const std::int64_t period_ns = std::int64_t(1e9 / sample_rate_hz);
   const int wanted = std::max(10, int(duration_s * sample_rate_hz));
@@ -26,8 +26,8 @@ hal::Status align_at_rest(drivers::Adis164xx& imu, hal::Clock& clock, double sam
     t_ns += period_ns;
     (void)clock.sleep_until_ns(t_ns);
     estimation::ImuSample s;
-    drivers::AdisSampleInfo info;
-    if (imu.read_sample(t_ns, s, info) != drivers::AdisReadResult::kOk) continue;
+    double pressure_mbar = 0.0;
+    if (!imu.read_imu(t_ns, s, pressure_mbar)) continue;
     sum_f += s.f_body_mps2;
     sum_f2 += s.f_body_mps2.cwiseProduct(s.f_body_mps2);
     sum_w += s.omega_body_radps;

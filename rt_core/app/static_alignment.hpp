@@ -6,7 +6,7 @@
 // the real driver.
 #pragma once
 
-#include "drivers/adis164xx/adis164xx.hpp"
+#include "drivers/imu_driver.hpp"
 #include "hal/interfaces/clock.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 
@@ -22,7 +22,7 @@ struct StaticAlignment {
 /// Mean of the IMU at rest → initial state. kMalformed if the vehicle moved
 /// (specific-force spread above 0.5 m/s² or its norm not within 1 m/s² of g)
 /// or too few valid samples were read.
-hal::Status align_at_rest(drivers::Adis164xx& imu, hal::Clock& clock, double sample_rate_hz, StaticAlignment& out,
+hal::Status align_at_rest(drivers::ImuDriver& imu, hal::Clock& clock, double sample_rate_hz, StaticAlignment& out,
                           double duration_s = 1.0);
 
 /// The pure part: roll and pitch of a body whose specific force is f_body at rest.

@@ -40,15 +40,20 @@ TEST(FilterSetup, TheBoardsCameraExtrinsicsReachTheFilterNormalized) {
   EXPECT_EQ(o.max_updates_per_cycle, 2);
 }
 
-TEST(FilterSetup, ImuNoiseIsTheModelsDataSheetAndAPartWithoutADriverIsRefused) {
-  const auto adis16407 = app::imu_noise(board::ImuModel::kAdis16407);
-  ASSERT_TRUE(adis16407.has_value());
-  const auto sheet = sim::filter_imu_noise(sim::ImuNoise::adis16407());
-  EXPECT_EQ(adis16407->gyro_radps_per_rthz, sheet.gyro_radps_per_rthz);
-  EXPECT_EQ(adis16407->accel_mps2_per_rthz, sheet.accel_mps2_per_rthz);
-  EXPECT_EQ(adis16407->gyro_bias_radps2_per_rthz, sheet.gyro_bias_radps2_per_rthz);
-  EXPECT_EQ(adis16407->accel_bias_mps3_per_rthz, sheet.accel_bias_mps3_per_rthz);
-  EXPECT_FALSE(app::imu_noise(board::ImuModel::kAdis16470).has_value());
+TEST(FilterSetup, ImuNoiseIsTheModelsDataSheet) {
+  const std::pair<board::ImuModel, sim::ImuNoise> parts[] = {{board::ImuModel::kAdis16407, sim::ImuNoise::adis16407()},
+                                                             {board::ImuModel::kAdis16470, sim::ImuNoise::adis16470()}};
+  for (const auto& [model, datasheet] : parts) {
+    const estimation::ImuNoiseDensities got = app::imu_noise(model);
+    const estimation::ImuNoiseDensities sheet = sim::filter_imu_noise(datasheet);
+    EXPECT_EQ(got.gyro_radps_per_rthz, sheet.gyro_radps_per_rthz);
+    EXPECT_EQ(got.accel_mps2_per_rthz, sheet.accel_mps2_per_rthz);
+    EXPECT_EQ(got.gyro_bias_radps2_per_rthz, sheet.gyro_bias_radps2_per_rthz);
+    EXPECT_EQ(got.accel_bias_mps3_per_rthz, sheet.accel_bias_mps3_per_rthz);
+  }
+  // The ADIS16470 is the quieter part: ARW 0.34 against 2.0 deg/sqrt(h).
+  EXPECT_LT(app::imu_noise(board::ImuModel::kAdis16470).gyro_radps_per_rthz,
+            0.2 * app::imu_noise(board::ImuModel::kAdis16407).gyro_radps_per_rthz);
 }
 
 }  // namespace

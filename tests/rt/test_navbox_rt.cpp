@@ -14,6 +14,8 @@
 #include <regex>
 #include <thread>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/rt/process_helpers.hpp"
 
@@ -29,10 +31,42 @@ TEST(NavboxRt, RefusesABadBoardWithItsErrors) {
   const pid_t companion = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/companion-core2duo"}, err);
   EXPECT_EQ(wait_exit(companion), 2);
   EXPECT_NE(read_file(err).find("not an RT board"), std::string::npos) << read_file(err);
-  const pid_t no_driver = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/rpi-cm4"}, err);
-  EXPECT_EQ(wait_exit(no_driver), 2);
-  EXPECT_NE(read_file(err).find("adis16470 IMU; navbox's IMU driver (drivers/adis164xx) drives the ADIS16400/16405/16407 only"),
-            std::string::npos) << read_file(err);
+  const pid_t elsewhere = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/rpi-cm4"}, err);
+  EXPECT_EQ(wait_exit(elsewhere), 2);
+  EXPECT_NE(read_file(err).find("SPI device /dev/spidev4.0 does not exist"), std::string::npos) << read_file(err);
+  EXPECT_NE(read_file(err).find("board 'rpi-cm4' does not fit this machine"), std::string::npos) << read_file(err);
+}
+
+/// boards/pc-sim with some `key = value` lines replaced (an empty value
+/// removes the line), written to a folder of its own; returns that folder.
+std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& lines) {
+  const std::string dir = ::testing::TempDir() + "/navbox_rt_" + name + "_" + std::to_string(getpid()) + "/pc-sim";
+  std::filesystem::create_directories(dir);
+  std::string board = read_file(NAVBOX_BOARDS "/pc-sim/board.conf");
+  for (const auto& [key, value] : lines) {
+    const auto at = board.find("\n" + key + " = ");
+    EXPECT_NE(at, std::string::npos) << key;
+    if (at == std::string::npos) continue;
+    const auto end = board.find('\n', at + 1);
+    if (value.empty()) board.erase(at + 1, end - at);
+    else board.replace(at + 1, end - at - 1, key + " = " + value);
+  }
+  std::ofstream(dir + "/board.conf") << board;
+  return dir;
+}
+
+/// Every RT thread of the report ran, was counted, and allocated nothing after its start-up.
+void expect_no_rt_allocations(const std::string& report) {
+  const std::regex thread_re("\"(imu|trigger|filter|control|world)\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+), \"allocations_counted\": (true|false)");
+  int threads = 0;
+  for (std::sregex_iterator it(report.begin(), report.end(), thread_re), end; it != end; ++it, ++threads) {
+    const auto& m = *it;
+    SCOPED_TRACE(m[1].str());
+    EXPECT_GT(std::stoull(m[2]), 0u) << "the thread ran";
+    EXPECT_EQ(m[4].str(), "true") << "allocations were counted";
+    EXPECT_EQ(std::stoull(m[3]), 0u) << "heap allocations in an RT thread after start-up";
+  }
+  EXPECT_EQ(threads, 5);
 }
 
 TEST(NavboxRt, SaysPlainlyWhenRealTimeIsRefusedAndRunsBestEffortOnlyWhenAsked) {
@@ -99,17 +133,7 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
 
   const std::string report = read_file(json);
   ASSERT_FALSE(report.empty());
-  // Every RT thread: counted, and zero allocations after its start-up.
-  const std::regex thread_re("\"(imu|trigger|filter|control|world)\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+), \"allocations_counted\": (true|false)");
-  int threads = 0;
-  for (std::sregex_iterator it(report.begin(), report.end(), thread_re), end; it != end; ++it, ++threads) {
-    const auto& m = *it;
-    SCOPED_TRACE(m[1].str());
-    EXPECT_GT(std::stoull(m[2]), 0u) << "the thread ran";
-    EXPECT_EQ(m[4].str(), "true") << "allocations were counted";
-    EXPECT_EQ(std::stoull(m[3]), 0u) << "heap allocations in an RT thread after start-up";
-  }
-  EXPECT_EQ(threads, 5);
+  expect_no_rt_allocations(report);
   // The simulated VO's delta poses crossed DDS and the filter used them.
   EXPECT_GT(number_after(report, "delta_poses_accepted"), 50.0);
   EXPECT_GT(number_after(report, "delta_pose_updates"), 50.0);
@@ -126,24 +150,12 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
 // extrinsics: with a camera looking down and off-centre (not the default
 // forward camera), the delta poses still agree with the filter's model.
 TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
-  const std::string dir = ::testing::TempDir() + "/navbox_rt_camera_" + std::to_string(getpid());
-  std::filesystem::create_directories(dir + "/pc-sim");
-  std::string board = read_file(NAVBOX_BOARDS "/pc-sim/board.conf");
-  const auto replace_line = [&](const std::string& key, const std::string& value) {
-    const auto at = board.find("\n" + key + " = ");
-    ASSERT_NE(at, std::string::npos) << key;
-    board.replace(at + 1, board.find('\n', at + 1) - at - 1, key + " = " + value);
-  };
-  replace_line("p_body_cam_m", "0.05, -0.04, -0.06");
   // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
-  replace_line("q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0");
-  {
-    std::ofstream out(dir + "/pc-sim/board.conf");
-    out << board;
-  }
+  const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "0.05, -0.04, -0.06"},
+                                                      {"q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0"}});
   const std::string domain = std::to_string(100 + (getpid() + 23) % 100);
-  const std::string json = dir + "/report.json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", dir + "/pc-sim", "--duration", "8",
+  const std::string json = board + "/report.json";
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
                                                         "--domain", domain, "--loopback", "--quiet", "--best-effort",
                                                         "--json", json});
   ASSERT_EQ(run.rt, 0);
@@ -153,7 +165,35 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   EXPECT_EQ(number_after(report, "rejected"), 0.0);
   EXPECT_EQ(report.find("\"gate_outlier\""), std::string::npos) << "delta poses against the wrong extrinsics fail the gate";
   EXPECT_LT(number_after(report, "max_position_m"), 0.3);
-  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(std::filesystem::path(board).parent_path());
+}
+
+// The rpi-cm4 board's IMU on the PC: the ADIS16470 driver against the
+// simulated ADIS16470 (2000 SPS / 2 = 1 kHz, its data-sheet noise, no
+// barometer), the full estimator against the VO process over DDS.
+TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
+  const std::string board = pc_sim_variant("adis16470", {{"model", "adis16470"},
+                                                         {"sample_clock", "internal"},
+                                                         {"spi_speed_hz", "1000000"},
+                                                         {"baro_sigma_m", ""}});
+  const std::string domain = std::to_string(100 + (getpid() + 41) % 100);
+  const std::string json = board + "/report.json";
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
+                                                        "--domain", domain, "--loopback", "--quiet", "--best-effort",
+                                                        "--json", json});
+  ASSERT_EQ(run.rt, 0);
+  const std::string report = read_file(json);
+  ASSERT_FALSE(report.empty());
+  expect_no_rt_allocations(report);
+  EXPECT_GT(number_after(report, "samples_ok"), 7000.0);
+  // A world tick that ran late (best effort on a shared host) leaves a data-ready
+  // edge without a new sample: DATA_CNTR unchanged, rejected as stale. Nothing else.
+  EXPECT_LT(number_after(report, "samples_rejected"), 0.05 * number_after(report, "samples_ok"));
+  EXPECT_EQ(number_after(report, "baro_updates"), 0.0) << "the ADIS16470 has no barometer";
+  EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
+  EXPECT_EQ(number_after(report, "rejected"), 0.0);
+  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  std::filesystem::remove_all(std::filesystem::path(board).parent_path());
 }
 
 TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {

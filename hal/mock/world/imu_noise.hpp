@@ -20,6 +20,8 @@ struct ImuNoise {
   /// ADIS16407 (the thesis' IMU family; Paper 3 §5.1 "noise parameters
   /// available from the datasheet of our real IMU"). See imu_noise.cpp.
   static ImuNoise adis16407();
+  /// ADIS16470 (the rpi-cm4 board's IMU). See imu_noise.cpp.
+  static ImuNoise adis16470();
 
   /// Paper 4 Table 1 (24 h simulation): per-sample std at 180 Hz converted to
   /// densities, with a small bias random walk. See imu_noise.cpp.

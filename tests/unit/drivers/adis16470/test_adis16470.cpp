@@ -247,9 +247,9 @@ TEST_F(Adis16470Test, ScalingRoundTripWithinHalfAnLsbOverTheRatedRange) {
     chip.set_measurement(clock.now_ns(), w, f, 25.0);
     ASSERT_EQ(read(), Adis16470ReadResult::kOk) << describe(info.result);
     for (int a = 0; a < 3; ++a) {
-      // OUT is the upper half of the rounded 32-bit value: up to one LSB below.
-      ASSERT_NEAR(sample.omega_body_radps[a], w[a] - 0.5 * kGyroLsbRadps, 0.5 * kGyroLsbRadps + 1e-12);
-      ASSERT_NEAR(sample.f_body_mps2[a], f[a] - 0.5 * kAccelLsbMps2, 0.5 * kAccelLsbMps2 + 1e-12);
+      // OUT is the 32-bit value floored; the driver centres it by half an LSB.
+      ASSERT_NEAR(sample.omega_body_radps[a], w[a], 0.5 * kGyroLsbRadps + 1e-12);
+      ASSERT_NEAR(sample.f_body_mps2[a], f[a], 0.5 * kAccelLsbMps2 + 1e-12);
     }
     ASSERT_EQ(sample.t_ns, clock.now_ns());
   }

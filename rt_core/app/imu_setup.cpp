@@ -1,0 +1,50 @@
+#include "rt_core/app/imu_setup.hpp"
+
+#include "drivers/adis164xx/adis164xx.hpp"
+#include "drivers/adis16470/adis16470.hpp"
+
+namespace navbox::app {
+namespace {
+
+/// probe → self test → configure; the first failing step in words.
+template <class Driver, class Config>
+ImuStart start(std::unique_ptr<Driver> d, const Config& config, const char* wiring_hint) {
+  ImuStart r;
+  const char* step = "probe";
+  hal::Status s = d->probe();
+  if (s) {
+    step = "self test";
+    s = d->self_test();
+  }
+  if (s) {
+    step = "configuration";
+    s = d->configure(config);
+  }
+  if (!s) {
+    r.error = std::string("IMU ") + step + ": " + d->last_error();
+    if (s.code == hal::Errc::kNotFound) r.error += std::string("\n  ") + wiring_hint;
+    return r;
+  }
+  r.driver = std::move(d);
+  return r;
+}
+
+}  // namespace
+
+ImuStart start_imu(const board::ImuConfig& imu, hal::SpiDevice& spi, hal::Clock& clock) {
+  const char* name = imu.spi_device.c_str();
+  if (imu.model == board::ImuModel::kAdis16470) {
+    drivers::Adis16470Config c;
+    c.sample_rate_hz = imu.sample_rate_hz;
+    c.data_ready_active_high = true;
+    return start(std::make_unique<drivers::Adis16470>(spi, clock, name), c,
+                 "is the ADIS16470 wired and powered (3.3 V), and is its chip select the board file's spi_device?");
+  }
+  drivers::Adis164xxConfig c;
+  c.sample_rate_hz = imu.sample_rate_hz;
+  c.data_ready_dio = imu.data_ready ? 1 : 0;
+  return start(std::make_unique<drivers::Adis164xx>(spi, clock, name), c,
+               "is the ADIS164xx wired and powered (5 V), and is its chip select the board file's spi_device?");
+}
+
+}  // namespace navbox::app
