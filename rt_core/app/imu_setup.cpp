@@ -38,13 +38,15 @@ ImuStart start_imu(const board::ImuConfig& imu, hal::SpiDevice& spi, hal::Clock&
     c.sample_rate_hz = imu.sample_rate_hz;
     c.data_ready_active_high = true;
     return start(std::make_unique<drivers::Adis16470>(spi, clock, name), c,
-                 "is the ADIS16470 wired and powered (3.3 V), and is its chip select the board file's spi_device?");
+                 "is the ADIS16470 wired and powered (3.3 V), is its chip select the board file's spi_device, and is "
+                 "[imu] model the part on the board?");
   }
   drivers::Adis164xxConfig c;
   c.sample_rate_hz = imu.sample_rate_hz;
   c.data_ready_dio = imu.data_ready ? 1 : 0;
   return start(std::make_unique<drivers::Adis164xx>(spi, clock, name), c,
-               "is the ADIS164xx wired and powered (5 V), and is its chip select the board file's spi_device?");
+               "is the ADIS164xx wired and powered (5 V), is its chip select the board file's spi_device, and is [imu] "
+               "model the part on the board? (an ADIS16470 reads 0x0000 here: its PROD_ID is at 0x72)");
 }
 
 }  // namespace navbox::app

@@ -28,3 +28,8 @@ add_executable(navbox-test-filter-setup test_filter_setup.cpp)
 target_link_libraries(navbox-test-filter-setup PRIVATE navbox_rt_app GTest::gtest_main)
 navbox_target_defaults(navbox-test-filter-setup)
 gtest_discover_tests(navbox-test-filter-setup DISCOVERY_TIMEOUT 60)
+
+add_executable(navbox-test-imu-setup test_imu_setup.cpp)
+target_link_libraries(navbox-test-imu-setup PRIVATE navbox_rt_app navbox_mock_clock GTest::gtest_main)
+navbox_target_defaults(navbox-test-imu-setup)
+gtest_discover_tests(navbox-test-imu-setup DISCOVERY_TIMEOUT 60)
