@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "rt_core/estimation/inputs.hpp"
 
@@ -19,6 +20,9 @@ class ImuDriver {
   virtual bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) = 0;
   /// The part, e.g. "ADIS16470"; "IMU" before a successful probe.
   [[nodiscard]] virtual const char* part_name() const = 0;
+  /// The rejections so far by reason as JSON members (`"stale": 3, ...`),
+  /// into text. Not RT: read it after the imu thread has stopped.
+  virtual void rejections_json(std::span<char> text) const = 0;
 };
 
 }  // namespace navbox::drivers

@@ -340,6 +340,19 @@ Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, estimation::ImuSam
   return Adis16470ReadResult::kOk;
 }
 
+void Adis16470::rejections_json(std::span<char> text) const {
+  const Adis16470Counters& c = counters_;
+  std::snprintf(text.data(), text.size(),
+                "\"not_configured\": %llu, \"transfer_failed\": %llu, \"no_response\": %llu, \"checksum\": %llu, "
+                "\"diagnostic\": %llu, \"stale\": %llu, \"saturated\": %llu, \"out_of_range\": %llu, "
+                "\"stuck\": %llu, \"missed_samples\": %llu",
+                static_cast<unsigned long long>(c.not_configured), static_cast<unsigned long long>(c.transfer_failed),
+                static_cast<unsigned long long>(c.no_response), static_cast<unsigned long long>(c.checksum),
+                static_cast<unsigned long long>(c.diagnostic), static_cast<unsigned long long>(c.stale),
+                static_cast<unsigned long long>(c.saturated), static_cast<unsigned long long>(c.out_of_range),
+                static_cast<unsigned long long>(c.stuck), static_cast<unsigned long long>(c.missed_samples));
+}
+
 bool Adis16470::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {
   Adis16470SampleInfo info;
   pressure_mbar = 0.0;  // no barometer on the ADIS16470

@@ -94,6 +94,7 @@ class Adis16470 final : public ImuDriver {
   Adis16470ReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, Adis16470SampleInfo& info);
   bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return probed_ ? "ADIS16470" : "IMU"; }
+  void rejections_json(std::span<char> text) const override;
 
   [[nodiscard]] const Adis16470Counters& counters() const { return counters_; }
   [[nodiscard]] double sample_rate_hz() const { return sample_rate_hz_; }

@@ -443,6 +443,19 @@ AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, estimation::ImuSample& 
   return AdisReadResult::kOk;
 }
 
+void Adis164xx::rejections_json(std::span<char> text) const {
+  const AdisCounters& c = counters_;
+  std::snprintf(text.data(), text.size(),
+                "\"not_configured\": %llu, \"transfer_failed\": %llu, \"no_response\": %llu, "
+                "\"inconsistent_flags\": %llu, \"diagnostic\": %llu, \"stale\": %llu, \"supply_out_of_range\": %llu, "
+                "\"saturated\": %llu, \"out_of_range\": %llu, \"stuck\": %llu",
+                static_cast<unsigned long long>(c.not_configured), static_cast<unsigned long long>(c.transfer_failed),
+                static_cast<unsigned long long>(c.no_response), static_cast<unsigned long long>(c.inconsistent_flags),
+                static_cast<unsigned long long>(c.diagnostic), static_cast<unsigned long long>(c.stale),
+                static_cast<unsigned long long>(c.supply_out_of_range), static_cast<unsigned long long>(c.saturated),
+                static_cast<unsigned long long>(c.out_of_range), static_cast<unsigned long long>(c.stuck));
+}
+
 bool Adis164xx::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {
   AdisSampleInfo info;
   if (read_sample(t_ns, out, info) != AdisReadResult::kOk) return false;

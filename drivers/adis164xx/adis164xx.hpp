@@ -100,6 +100,7 @@ class Adis164xx final : public ImuDriver {
   AdisReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, AdisSampleInfo& info);
   bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return part_ ? part_->name : "IMU"; }
+  void rejections_json(std::span<char> text) const override;
 
   [[nodiscard]] const AdisCounters& counters() const { return counters_; }
   [[nodiscard]] const AdisPartInfo* part() const { return part_; }

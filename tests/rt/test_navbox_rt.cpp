@@ -106,7 +106,7 @@ TEST(NavboxRt, StopsCleanlyOnSigintAndSigterm) {
 
 TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
   // The thesis flip (12 s) rolls at up to 900 deg/s; the ADIS16407 measures
-  // +-300 deg/s: the driver rejects the saturated samples and the watchdog
+  // +-300 deg/s: the driver rejects the overrange samples and the watchdog
   // reports the IMU silent, then back.
   const std::string domain = std::to_string(100 + (getpid() + 71) % 100);
   const std::string err = ::testing::TempDir() + "/navbox_rt_flip.txt";
@@ -116,6 +116,8 @@ TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
   ASSERT_EQ(wait_exit(rt), 0) << read_file(err);
   const std::string report = read_file(json);
   EXPECT_GT(number_after(report, "samples_rejected"), 100.0) << report;
+  // The chip flags them first: DIAG_STAT overrange, EA set on every word.
+  EXPECT_GT(number_after(report, "diagnostic"), 100.0) << report;
   const std::string log = read_file(err);
   EXPECT_NE(log.find("watchdog: imu silent"), std::string::npos) << log;
   EXPECT_NE(log.find("watchdog: imu back"), std::string::npos) << log;
@@ -186,9 +188,13 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
   ASSERT_FALSE(report.empty());
   expect_no_rt_allocations(report);
   EXPECT_GT(number_after(report, "samples_ok"), 7000.0);
+  EXPECT_NE(report.find("\"part\": \"ADIS16470\""), std::string::npos);
   // A world tick that ran late (best effort on a shared host) leaves a data-ready
   // edge without a new sample: DATA_CNTR unchanged, rejected as stale. Nothing else.
-  EXPECT_LT(number_after(report, "samples_rejected"), 0.05 * number_after(report, "samples_ok"));
+  const double rejected = number_after(report, "samples_rejected");
+  EXPECT_LT(rejected, 0.05 * number_after(report, "samples_ok"));
+  EXPECT_EQ(number_after(report, "stale"), rejected) << report.substr(report.find("\"imu\""), 400);
+  EXPECT_EQ(number_after(report, "checksum"), 0.0);
   EXPECT_EQ(number_after(report, "baro_updates"), 0.0) << "the ADIS16470 has no barometer";
   EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
   EXPECT_EQ(number_after(report, "rejected"), 0.0);
