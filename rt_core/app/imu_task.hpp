@@ -1,10 +1,11 @@
 // The imu thread (DESIGN.md "Threads", highest priority): wakes on the IMU's
 // data-ready edge (or every period when the board has no data-ready line),
-// reads one sample with the board's IMU driver, validated (the driver's
-// counted rejections), runs one strapdown step of the output predictor,
+// reads one sample with the board's IMU driver (validated; the driver counts
+// its rejections), runs one strapdown step of the output predictor,
 // publishes the 1 kHz direct state through a seqlock and hands the sample to
 // the filter thread, and the barometric altitude of the chip's pressure
-// sensor (ADIS16407; the ADIS16470 has none) to the control thread. Never allocates or blocks on anything but its device.
+// sensor (ADIS16407; the ADIS16470 has none) to the control thread. Never
+// allocates or blocks on anything but its device.
 #pragma once
 
 #include <cstdint>
