@@ -1,5 +1,9 @@
 #include "rt_core/app/imu_setup.hpp"
 
+#include <array>
+#include <cstdlib>
+#include <cstring>
+
 #include "drivers/adis164xx/adis164xx.hpp"
 #include "drivers/adis16470/adis16470.hpp"
 
@@ -47,6 +51,23 @@ ImuStart start_imu(const board::ImuConfig& imu, hal::SpiDevice& spi, hal::Clock&
   return start(std::make_unique<drivers::Adis164xx>(spi, clock, name), c,
                "is the ADIS164xx wired and powered (5 V), is its chip select the board file's spi_device, and is [imu] "
                "model the part on the board? (an ADIS16470 reads 0x0000 here: its PROD_ID is at 0x72)");
+}
+
+std::string rejection_summary(const drivers::ImuDriver& imu) {
+  std::array<char, 512> members{};
+  imu.rejections_json(members);
+  std::string out;
+  // "key": value, ... : the nonzero ones as "key value".
+  for (const char* p = std::strchr(members.data(), '"'); p != nullptr; p = std::strchr(p, '"')) {
+    const char* end = std::strchr(p + 1, '"');
+    if (end == nullptr) break;
+    const std::string key(p + 1, end);
+    char* after = nullptr;
+    const unsigned long long count = std::strtoull(end + 2, &after, 10);
+    if (count != 0) out += (out.empty() ? "" : ", ") + key + " " + std::to_string(count);
+    p = after;
+  }
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace navbox::app

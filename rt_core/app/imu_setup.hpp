@@ -20,4 +20,8 @@ struct ImuStart {
 
 [[nodiscard]] ImuStart start_imu(const board::ImuConfig& imu, hal::SpiDevice& spi, hal::Clock& clock);
 
+/// The driver's rejections that happened, in words: "stale 49, diagnostic 3",
+/// or "none". Not RT (after the imu thread has stopped).
+[[nodiscard]] std::string rejection_summary(const drivers::ImuDriver& imu);
+
 }  // namespace navbox::app

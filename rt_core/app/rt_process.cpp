@@ -222,6 +222,11 @@ int run_rt_process(const RtOptions& options) {
     std::fprintf(stderr, "navbox-rt: %s\n", imu.error.c_str());
     return 1;
   }
+  if (!options.quiet) {
+    std::printf("navbox-rt: board '%s': %s on %s at %.0f Hz, %s\n", b.name.c_str(), imu.driver->part_name(),
+                b.imu->spi_device.c_str(), b.imu->sample_rate_hz,
+                b.imu->data_ready ? "woken by its data-ready line" : "polled every period");
+  }
 
   drivers::AutopilotLink autopilot(*can_bus);
   if (const hal::Status s = autopilot.start(); !s) return start_failure("autopilot link", s);
@@ -368,7 +373,14 @@ int run_rt_process(const RtOptions& options) {
                 static_cast<unsigned long long>(control_task.autopilot_counters().status_accepted),
                 threads.downgraded() ? "true" : "false",
                 flight ? flight->json(hardware->truth_source().max_touchdown_speed_mps()).c_str() : "");
-  return health.print_final(stdout, options.json_file, b.name, wall_s, extra) ? 0 : 1;
+  const bool written = health.print_final(stdout, options.json_file, b.name, wall_s, extra);
+  std::printf("imu: %s, %llu samples, %llu rejected (%s), %llu data-ready timeouts (the wait for the first "
+              "sample included)\n", imu.driver->part_name(),
+              static_cast<unsigned long long>(imu_task.counters().samples_ok.load()),
+              static_cast<unsigned long long>(imu_task.counters().samples_rejected.load()),
+              rejection_summary(*imu.driver).c_str(),
+              static_cast<unsigned long long>(imu_task.counters().data_ready_timeouts.load()));
+  return written ? 0 : 1;
 }
 
 int navbox_rt_main(int argc, char** argv) {

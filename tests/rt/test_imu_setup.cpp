@@ -39,6 +39,13 @@ TEST(ImuSetup, TheBoardsModelPicksItsDriverWhichReadsTheChip) {
   ASSERT_TRUE(a.driver->read_imu(clock.now_ns(), s, pressure_mbar));
   EXPECT_NEAR(s.omega_body_radps.x(), 0.1, 1e-3);
   EXPECT_EQ(pressure_mbar, 0.0);
+  EXPECT_EQ(app::rejection_summary(*a.driver), "none");
+  EXPECT_FALSE(a.driver->read_imu(clock.now_ns(), s, pressure_mbar));  // no new sample
+  adis16470.inject(sim::Adis16470Fault::kClockError);
+  (void)clock.advance_ns(1'000'000);
+  adis16470.set_measurement(clock.now_ns(), Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -9.81), 25.0);
+  EXPECT_FALSE(a.driver->read_imu(clock.now_ns(), s, pressure_mbar));
+  EXPECT_EQ(app::rejection_summary(*a.driver), "diagnostic 1, stale 1");
 
   sim::Adis16407Model adis16407(sim::Adis16407Model::Options{.clock = &clock});
   const app::ImuStart b = app::start_imu(imu_config(board::ImuModel::kAdis16407), adis16407, clock);
