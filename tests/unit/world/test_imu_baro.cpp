@@ -22,6 +22,15 @@ TEST(ImuNoise, Adis16407Conversions) {
   EXPECT_NEAR(n.accel_bias_rw_mps2_per_rts, 0.2e-3 * 9.80665 / 10.0, 1e-12);
 }
 
+TEST(ImuNoise, Adis16470Conversions) {
+  const ImuNoise n = ImuNoise::adis16470();
+  EXPECT_NEAR(n.gyro_noise_density_radps_per_rthz, 9.890e-5, 1e-8);  // 0.34 °/√h
+  EXPECT_NEAR(n.accel_noise_density_mps2_per_rthz, 6.167e-4, 1e-7);  // 0.037 m/s/√h
+  EXPECT_NEAR(n.gyro_bias_rw_radps_per_rts, 8.0 / 3600.0 * kDeg / 10.0, 1e-12);  // 8 °/h
+  EXPECT_NEAR(n.accel_bias_rw_mps2_per_rts, 13e-6 * 9.80665 / 10.0, 1e-12);      // 13 µg
+  EXPECT_NEAR(n.gyro_bias_init_sigma_radps, 0.002 * kDeg, 1e-12);
+}
+
 TEST(ImuNoise, Paper4Table1PerSampleAt180Hz) {
   const ImuNoise n = ImuNoise::paper4_table1();
   EXPECT_NEAR(n.accel_noise_density_mps2_per_rthz * std::sqrt(180.0), 1e-2, 1e-15);
