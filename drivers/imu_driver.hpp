@@ -2,12 +2,20 @@
 // names (drivers/adis164xx: ADIS16400/16405/16407; drivers/adis16470).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include "rt_core/estimation/inputs.hpp"
 
 namespace navbox::drivers {
+
+/// One rejection reason of a driver and how often it happened.
+struct ImuRejectionCount {
+  const char* reason;  ///< e.g. "stale"
+  std::uint64_t count;
+};
+inline constexpr std::size_t kMaxImuRejectionReasons = 16;
 
 class ImuDriver {
  public:
@@ -20,9 +28,10 @@ class ImuDriver {
   virtual bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) = 0;
   /// The part, e.g. "ADIS16470"; "IMU" before a successful probe.
   [[nodiscard]] virtual const char* part_name() const = 0;
-  /// The rejections so far by reason as JSON members (`"stale": 3, ...`),
-  /// into text. Not RT: read it after the imu thread has stopped.
-  virtual void rejections_json(std::span<char> text) const = 0;
+  /// The rejections so far, one entry per reason the driver has (at most
+  /// kMaxImuRejectionReasons, into out); returns how many it wrote. Not RT:
+  /// read them after the imu thread has stopped.
+  virtual std::size_t rejection_counts(std::span<ImuRejectionCount> out) const = 0;
 };
 
 }  // namespace navbox::drivers

@@ -1,10 +1,12 @@
 // ADIS16470 driver: probe, self test, configuration and the burst read.
 #include "drivers/adis16470/adis16470.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <numbers>
 
 namespace navbox::drivers {
@@ -76,40 +78,14 @@ hal::Status Adis16470::fail(hal::Status status, const char* fmt, ...) {
   return status;
 }
 
-// --- register access: one 16-bit frame per segment, tSTALL after each ----------
+// --- register access (drivers/adis_spi) ------------------------------------------
 
 hal::Status Adis16470::read_register(std::uint8_t address, std::uint16_t& value) {
-  reg_tx_ = {static_cast<std::uint8_t>(address & 0x7E), 0x00, 0x00, 0x00};
-  const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2), .rx = {}, .delay_after_us = reg::kStallUs},
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data() + 2, 2),
-       .rx = std::span<std::uint8_t>(reg_rx_.data(), 2),
-       .delay_after_us = reg::kStallUs},
-  }};
-  const hal::Status s = spi_.transfer(segments);
-  if (!s) return s;
-  value = static_cast<std::uint16_t>((reg_rx_[0] << 8) | reg_rx_[1]);
-  return s;
+  return regs_.read(address, value);
 }
-
+hal::Status Adis16470::write_register(std::uint8_t address, std::uint16_t value) { return regs_.write(address, value); }
 hal::Status Adis16470::write_register_byte(std::uint8_t address, std::uint8_t value) {
-  reg_tx_[0] = static_cast<std::uint8_t>(0x80 | (address & 0x7F));
-  reg_tx_[1] = value;
-  const std::array<hal::SpiSegment, 1> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2), .rx = {}, .delay_after_us = reg::kStallUs},
-  }};
-  return spi_.transfer(segments);
-}
-
-hal::Status Adis16470::write_register(std::uint8_t address, std::uint16_t value) {
-  const auto even = static_cast<std::uint8_t>(address & 0x7E);
-  reg_tx_ = {static_cast<std::uint8_t>(0x80 | even), static_cast<std::uint8_t>(value & 0xFF),
-             static_cast<std::uint8_t>(0x80 | (even + 1)), static_cast<std::uint8_t>(value >> 8)};
-  const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2), .rx = {}, .delay_after_us = reg::kStallUs},
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data() + 2, 2), .rx = {}, .delay_after_us = reg::kStallUs},
-  }};
-  return spi_.transfer(segments);
+  return regs_.write_byte(address, value);
 }
 
 // --- start-up -------------------------------------------------------------------
@@ -339,17 +315,15 @@ Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, estimation::ImuSam
   return Adis16470ReadResult::kOk;
 }
 
-void Adis16470::rejections_json(std::span<char> text) const {
+std::size_t Adis16470::rejection_counts(std::span<ImuRejectionCount> out) const {
   const Adis16470Counters& c = counters_;
-  std::snprintf(text.data(), text.size(),
-                "\"not_configured\": %llu, \"transfer_failed\": %llu, \"no_response\": %llu, \"checksum\": %llu, "
-                "\"diagnostic\": %llu, \"stale\": %llu, \"saturated\": %llu, \"out_of_range\": %llu, "
-                "\"stuck\": %llu, \"missed_samples\": %llu",
-                static_cast<unsigned long long>(c.not_configured), static_cast<unsigned long long>(c.transfer_failed),
-                static_cast<unsigned long long>(c.no_response), static_cast<unsigned long long>(c.checksum),
-                static_cast<unsigned long long>(c.diagnostic), static_cast<unsigned long long>(c.stale),
-                static_cast<unsigned long long>(c.saturated), static_cast<unsigned long long>(c.out_of_range),
-                static_cast<unsigned long long>(c.stuck), static_cast<unsigned long long>(c.missed_samples));
+  const ImuRejectionCount all[] = {
+      {"not_configured", c.not_configured}, {"transfer_failed", c.transfer_failed}, {"no_response", c.no_response},
+      {"checksum", c.checksum}, {"diagnostic", c.diagnostic}, {"stale", c.stale}, {"saturated", c.saturated},
+      {"out_of_range", c.out_of_range}, {"stuck", c.stuck}, {"missed_samples", c.missed_samples}};
+  const std::size_t n = std::min(out.size(), std::size(all));
+  std::copy_n(all, n, out.begin());
+  return n;
 }
 
 bool Adis16470::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {

@@ -12,6 +12,7 @@
 #include <span>
 
 #include "drivers/adis16470/adis16470_registers.hpp"
+#include "drivers/adis_spi/adis_register_io.hpp"
 #include "drivers/imu_driver.hpp"
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
@@ -94,7 +95,7 @@ class Adis16470 final : public ImuDriver {
   Adis16470ReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, Adis16470SampleInfo& info);
   bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return probed_ ? "ADIS16470" : "IMU"; }
-  void rejections_json(std::span<char> text) const override;
+  std::size_t rejection_counts(std::span<ImuRejectionCount> out) const override;
 
   [[nodiscard]] const Adis16470Counters& counters() const { return counters_; }
   [[nodiscard]] double sample_rate_hz() const { return sample_rate_hz_; }
@@ -115,6 +116,7 @@ class Adis16470 final : public ImuDriver {
   hal::SpiDevice& spi_;
   hal::Clock& clock_;
   const char* device_name_;
+  AdisRegisterIo regs_{spi_, adis16470::kStallUs};
   bool probed_ = false;
   bool configured_ = false;
   Adis16470Config config_{};
@@ -126,8 +128,6 @@ class Adis16470 final : public ImuDriver {
   std::array<std::uint8_t, 2> burst_command_{adis16470::kGlobCmd, 0x00};
   std::array<std::uint8_t, 2 * adis16470::kBurstWords> burst_tx_{};
   std::array<std::uint8_t, 2 * adis16470::kBurstWords> burst_rx_{};
-  std::array<std::uint8_t, 4> reg_tx_{};
-  std::array<std::uint8_t, 4> reg_rx_{};
 
   bool have_data_cntr_ = false;
   std::uint16_t last_data_cntr_ = 0;

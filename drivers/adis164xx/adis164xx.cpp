@@ -1,10 +1,12 @@
 // ADIS164xx driver: probe, self test, configuration and the burst read.
 #include "drivers/adis164xx/adis164xx.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <numbers>
 
 #include "drivers/adis164xx/adis164xx_diag.hpp"
@@ -70,52 +72,18 @@ hal::Status Adis164xx::set_spi(std::uint32_t sclk_hz, std::uint16_t stall_us) {
       spi_.configure(hal::SpiConfig{.mode = 3, .speed_hz = sclk_hz, .bits_per_word = 8});
   if (!s) return s;
   sclk_hz_ = sclk_hz;
-  stall_us_ = stall_us;
+  regs_.set_stall_us(stall_us);
   return s;
 }
 
-// --- register access: one 16-bit frame per segment, tSTALL after each ----------
+// --- register access (drivers/adis_spi) ------------------------------------------
 
 hal::Status Adis164xx::read_register(std::uint8_t address, std::uint16_t& value) {
-  reg_tx_ = {static_cast<std::uint8_t>(address & 0x7E), 0x00, 0x00, 0x00};
-  const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2),
-       .rx = {},
-       .delay_after_us = stall_us_},
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data() + 2, 2),
-       .rx = std::span<std::uint8_t>(reg_rx_.data(), 2),
-       .delay_after_us = stall_us_},
-  }};
-  const hal::Status s = spi_.transfer(segments);
-  if (!s) return s;
-  value = static_cast<std::uint16_t>((reg_rx_[0] << 8) | reg_rx_[1]);
-  return s;
+  return regs_.read(address, value);
 }
-
+hal::Status Adis164xx::write_register(std::uint8_t address, std::uint16_t value) { return regs_.write(address, value); }
 hal::Status Adis164xx::write_register_byte(std::uint8_t address, std::uint8_t value) {
-  reg_tx_[0] = static_cast<std::uint8_t>(0x80 | (address & 0x7F));
-  reg_tx_[1] = value;
-  const std::array<hal::SpiSegment, 1> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2),
-       .rx = {},
-       .delay_after_us = stall_us_},
-  }};
-  return spi_.transfer(segments);
-}
-
-hal::Status Adis164xx::write_register(std::uint8_t address, std::uint16_t value) {
-  const auto even = static_cast<std::uint8_t>(address & 0x7E);
-  reg_tx_ = {static_cast<std::uint8_t>(0x80 | even), static_cast<std::uint8_t>(value & 0xFF),
-             static_cast<std::uint8_t>(0x80 | (even + 1)), static_cast<std::uint8_t>(value >> 8)};
-  const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data(), 2),
-       .rx = {},
-       .delay_after_us = stall_us_},
-      {.tx = std::span<const std::uint8_t>(reg_tx_.data() + 2, 2),
-       .rx = {},
-       .delay_after_us = stall_us_},
-  }};
-  return spi_.transfer(segments);
+  return regs_.write_byte(address, value);
 }
 
 // --- start-up -------------------------------------------------------------------
@@ -359,7 +327,7 @@ AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, estimation::ImuSample& 
   const AdisBurstLayout& L = part_->burst;
   const auto bytes = static_cast<std::size_t>(2 * L.words);
   const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = burst_command_, .rx = {}, .delay_after_us = stall_us_},
+      {.tx = burst_command_, .rx = {}, .delay_after_us = regs_.stall_us()},
       {.tx = std::span<const std::uint8_t>(burst_tx_.data(), bytes),
        .rx = std::span<std::uint8_t>(burst_rx_.data(), bytes),
        .delay_after_us = 0},
@@ -443,17 +411,16 @@ AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, estimation::ImuSample& 
   return AdisReadResult::kOk;
 }
 
-void Adis164xx::rejections_json(std::span<char> text) const {
+std::size_t Adis164xx::rejection_counts(std::span<ImuRejectionCount> out) const {
   const AdisCounters& c = counters_;
-  std::snprintf(text.data(), text.size(),
-                "\"not_configured\": %llu, \"transfer_failed\": %llu, \"no_response\": %llu, "
-                "\"inconsistent_flags\": %llu, \"diagnostic\": %llu, \"stale\": %llu, \"supply_out_of_range\": %llu, "
-                "\"saturated\": %llu, \"out_of_range\": %llu, \"stuck\": %llu",
-                static_cast<unsigned long long>(c.not_configured), static_cast<unsigned long long>(c.transfer_failed),
-                static_cast<unsigned long long>(c.no_response), static_cast<unsigned long long>(c.inconsistent_flags),
-                static_cast<unsigned long long>(c.diagnostic), static_cast<unsigned long long>(c.stale),
-                static_cast<unsigned long long>(c.supply_out_of_range), static_cast<unsigned long long>(c.saturated),
-                static_cast<unsigned long long>(c.out_of_range), static_cast<unsigned long long>(c.stuck));
+  const ImuRejectionCount all[] = {
+      {"not_configured", c.not_configured}, {"transfer_failed", c.transfer_failed}, {"no_response", c.no_response},
+      {"inconsistent_flags", c.inconsistent_flags}, {"diagnostic", c.diagnostic}, {"stale", c.stale},
+      {"supply_out_of_range", c.supply_out_of_range}, {"saturated", c.saturated}, {"out_of_range", c.out_of_range},
+      {"stuck", c.stuck}};
+  const std::size_t n = std::min(out.size(), std::size(all));
+  std::copy_n(all, n, out.begin());
+  return n;
 }
 
 bool Adis164xx::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "drivers/adis164xx/adis164xx_part.hpp"
+#include "drivers/adis_spi/adis_register_io.hpp"
 #include "drivers/imu_driver.hpp"
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
@@ -100,12 +101,12 @@ class Adis164xx final : public ImuDriver {
   AdisReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, AdisSampleInfo& info);
   bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return part_ ? part_->name : "IMU"; }
-  void rejections_json(std::span<char> text) const override;
+  std::size_t rejection_counts(std::span<ImuRejectionCount> out) const override;
 
   [[nodiscard]] const AdisCounters& counters() const { return counters_; }
   [[nodiscard]] const AdisPartInfo* part() const { return part_; }
   [[nodiscard]] double sample_rate_hz() const { return sample_rate_hz_; }
-  [[nodiscard]] std::uint16_t stall_us() const { return stall_us_; }
+  [[nodiscard]] std::uint16_t stall_us() const { return regs_.stall_us(); }
   [[nodiscard]] std::uint32_t sclk_hz() const { return sclk_hz_; }
   /// The last start-up failure in words, with what to check. Empty if none.
   [[nodiscard]] const char* last_error() const { return last_error_.data(); }
@@ -123,11 +124,11 @@ class Adis164xx final : public ImuDriver {
   hal::SpiDevice& spi_;
   hal::Clock& clock_;
   const char* device_name_;
+  AdisRegisterIo regs_{spi_, kAdisStallLowPowerUs};
   const AdisPartInfo* part_ = nullptr;
   Adis164xxConfig config_{};
   bool configured_ = false;
   double sample_rate_hz_ = 0.0;
-  std::uint16_t stall_us_ = kAdisStallLowPowerUs;
   std::uint32_t sclk_hz_ = kAdisSclkLowPowerHz;
   double gyro_radps_per_lsb_ = 0.0;
   double accel_mps2_per_lsb_ = kAdisAccelGPerLsb * kStandardGravity_mps2;
@@ -138,8 +139,6 @@ class Adis164xx final : public ImuDriver {
   std::array<std::uint8_t, 2> burst_command_{};
   std::array<std::uint8_t, 2 * kAdisMaxBurstWords> burst_tx_{};
   std::array<std::uint8_t, 2 * kAdisMaxBurstWords> burst_rx_{};
-  std::array<std::uint8_t, 4> reg_tx_{};
-  std::array<std::uint8_t, 4> reg_rx_{};
 
   std::array<std::uint16_t, 6> last_inertial_{};
   int identical_run_ = 0;

@@ -1,8 +1,6 @@
 #include "rt_core/app/imu_setup.hpp"
 
 #include <array>
-#include <cstdlib>
-#include <cstring>
 
 #include "drivers/adis164xx/adis164xx.hpp"
 #include "drivers/adis16470/adis16470.hpp"
@@ -54,20 +52,24 @@ ImuStart start_imu(const board::ImuConfig& imu, hal::SpiDevice& spi, hal::Clock&
 }
 
 std::string rejection_summary(const drivers::ImuDriver& imu) {
-  std::array<char, 512> members{};
-  imu.rejections_json(members);
+  std::array<drivers::ImuRejectionCount, drivers::kMaxImuRejectionReasons> counts{};
+  const std::size_t n = imu.rejection_counts(counts);
   std::string out;
-  // "key": value, ... : the nonzero ones as "key value".
-  for (const char* p = std::strchr(members.data(), '"'); p != nullptr; p = std::strchr(p, '"')) {
-    const char* end = std::strchr(p + 1, '"');
-    if (end == nullptr) break;
-    const std::string key(p + 1, end);
-    char* after = nullptr;
-    const unsigned long long count = std::strtoull(end + 2, &after, 10);
-    if (count != 0) out += (out.empty() ? "" : ", ") + key + " " + std::to_string(count);
-    p = after;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (counts[i].count == 0) continue;
+    out += (out.empty() ? "" : ", ") + std::string(counts[i].reason) + " " + std::to_string(counts[i].count);
   }
   return out.empty() ? "none" : out;
+}
+
+std::string rejections_json(const drivers::ImuDriver& imu) {
+  std::array<drivers::ImuRejectionCount, drivers::kMaxImuRejectionReasons> counts{};
+  const std::size_t n = imu.rejection_counts(counts);
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out += (i ? ", \"" : "\"") + std::string(counts[i].reason) + "\": " + std::to_string(counts[i].count);
+  }
+  return out;
 }
 
 }  // namespace navbox::app

@@ -354,8 +354,7 @@ int run_rt_process(const RtOptions& options) {
   threads.stop();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (flight) flight->print_summary(hardware->truth_source().max_touchdown_speed_mps());
-  char imu_rejections[512];
-  imu.driver->rejections_json(imu_rejections);
+  const std::string imu_rejections = rejections_json(*imu.driver);
   char extra[4096];
   std::snprintf(extra, sizeof extra,
                 "  \"imu\": {\"part\": \"%s\", \"samples_ok\": %llu, \"samples_rejected\": %llu, "
@@ -365,7 +364,7 @@ int run_rt_process(const RtOptions& options) {
                 "  \"best_effort\": %s,\n%s",
                 imu.driver->part_name(), static_cast<unsigned long long>(imu_task.counters().samples_ok.load()),
                 static_cast<unsigned long long>(imu_task.counters().samples_rejected.load()),
-                static_cast<unsigned long long>(imu_task.counters().data_ready_timeouts.load()), imu_rejections,
+                static_cast<unsigned long long>(imu_task.counters().data_ready_timeouts.load()), imu_rejections.c_str(),
                 static_cast<unsigned long long>(trigger_task.exposures()),
                 drivers::link_state_name(control_task.autopilot_state()),
                 static_cast<unsigned long long>(control_task.autopilot_counters().setpoints_sent),

@@ -55,6 +55,18 @@ std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<
   return dir;
 }
 
+/// navbox-rt on `board` for 8 s beside navbox-vo (domain 100 + (pid + offset) % 100);
+/// its JSON report, empty if it did not exit cleanly.
+std::string fly_8s_with_vo(const std::string& board, int domain_offset) {
+  const std::string domain = std::to_string(100 + (getpid() + domain_offset) % 100);
+  const std::string json = board + "/report.json";
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
+                                                        "--domain", domain, "--loopback", "--quiet", "--best-effort",
+                                                        "--json", json});
+  EXPECT_EQ(run.rt, 0);
+  return run.rt == 0 ? read_file(json) : std::string();
+}
+
 /// Every RT thread of the report ran, was counted, and allocated nothing after its start-up.
 void expect_no_rt_allocations(const std::string& report) {
   const std::regex thread_re("\"(imu|trigger|filter|control|world)\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+), \"allocations_counted\": (true|false)");
@@ -155,13 +167,7 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
   const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "0.05, -0.04, -0.06"},
                                                       {"q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0"}});
-  const std::string domain = std::to_string(100 + (getpid() + 23) % 100);
-  const std::string json = board + "/report.json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
-                                                        "--domain", domain, "--loopback", "--quiet", "--best-effort",
-                                                        "--json", json});
-  ASSERT_EQ(run.rt, 0);
-  const std::string report = read_file(json);
+  const std::string report = fly_8s_with_vo(board, 23);
   ASSERT_FALSE(report.empty());
   EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
   EXPECT_EQ(number_after(report, "rejected"), 0.0);
@@ -178,13 +184,7 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
                                                          {"sample_clock", "internal"},
                                                          {"spi_speed_hz", "1000000"},
                                                          {"baro_sigma_m", ""}});
-  const std::string domain = std::to_string(100 + (getpid() + 41) % 100);
-  const std::string json = board + "/report.json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
-                                                        "--domain", domain, "--loopback", "--quiet", "--best-effort",
-                                                        "--json", json});
-  ASSERT_EQ(run.rt, 0);
-  const std::string report = read_file(json);
+  const std::string report = fly_8s_with_vo(board, 41);
   ASSERT_FALSE(report.empty());
   expect_no_rt_allocations(report);
   EXPECT_GT(number_after(report, "samples_ok"), 7000.0);

@@ -48,7 +48,7 @@ constexpr std::uint16_t bit(int b) { return static_cast<std::uint16_t>(1u << b);
 Adis16407Model::Adis16407Model() : Adis16407Model(Options{}) {}
 
 Adis16407Model::Adis16407Model(const Options& options)
-    : options_(options), prng_state_(options.garbage_seed | 1u), supply_v_(options.supply_v) {
+    : options_(options), supply_v_(options.supply_v) {
   regs_[reg::kXMagnHif / 2] = 0;
   for (std::uint8_t a = reg::kZMagnSif - 4; a <= reg::kZMagnSif; a += 2) regs_[a / 2] = 0x0800;
   software_reset();
@@ -274,31 +274,29 @@ void Adis16407Model::software_reset() {
 
 // --- SPI ------------------------------------------------------------------
 
-hal::Status Adis16407Model::configure(const hal::SpiConfig& config) {
-  if (config.mode > 3 || config.speed_hz == 0) {
-    return hal::Status::failure(hal::Errc::kInvalidArgument,
-                                "ADIS16407 mock: SPI mode must be 0..3 and speed > 0");
-  }
-  if (config.bits_per_word != 8) {
-    return hal::Status::failure(hal::Errc::kUnsupported,
-                                "ADIS16407 mock: bits_per_word must be 8 (MSB-first bytes)");
-  }
-  spi_ = config;
-  spi_configured_ = true;
-  return hal::Status::success();
+hal::Status Adis16407Model::configure(const hal::SpiConfig& config) { return port_.configure(config); }
+
+hal::Status Adis16407Model::transfer(std::span<const hal::SpiSegment> segments) {
+  return port_.transfer(segments, *this);
 }
 
-std::uint8_t Adis16407Model::miso_byte(std::uint8_t chip_byte) {
-  if (fault(Adis16407Fault::kAbsentAllOnes)) return 0xFF;
-  if (fault(Adis16407Fault::kAbsentAllZeros)) return 0x00;
-  if (fault(Adis16407Fault::kMisoGarbage)) {
-    prng_state_ ^= prng_state_ << 13;  // xorshift64
-    prng_state_ ^= prng_state_ >> 7;
-    prng_state_ ^= prng_state_ << 17;
-    return static_cast<std::uint8_t>(prng_state_ >> 24);
-  }
-  return chip_byte;
+void Adis16407Model::select() {
+  finish_self_test_if_due();
+  in_burst_ = false;  // chip select falls: a new sequence
 }
+
+std::uint32_t Adis16407Model::sclk_limit_hz() const {
+  return in_burst_ ? reg::kSclkMaxBurstHz : low_power_mode() ? reg::kSclkMaxLowPowerHz : reg::kSclkMaxFastHz;
+}
+
+MisoDrive Adis16407Model::miso_drive() const {
+  if (fault(Adis16407Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
+  if (fault(Adis16407Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
+  if (fault(Adis16407Fault::kMisoGarbage)) return MisoDrive::kGarbage;
+  return MisoDrive::kChip;
+}
+
+void Adis16407Model::framing_error() { diag_latched_ |= bit(reg::kDiagSpiFail); }
 
 void Adis16407Model::process_word(std::uint16_t din) {
   if (in_burst_) {  // DIN is ignored until chip select rises
@@ -326,98 +324,6 @@ void Adis16407Model::process_word(std::uint16_t din) {
     return;
   }
   pending_response_ = read_register(address);
-}
-
-hal::Status Adis16407Model::transfer(std::span<const hal::SpiSegment> segments) {
-  ++counters_.transfers;
-  if (!spi_configured_) {
-    ++counters_.rejected_transfers;
-    return hal::Status::failure(hal::Errc::kClosed,
-                                "ADIS16407 mock: transfer() before configure()");
-  }
-  if (segments.size() > kMaxSegments) {
-    ++counters_.rejected_transfers;
-    return hal::Status::failure(hal::Errc::kInvalidArgument, "ADIS16407 mock: too many segments");
-  }
-  for (const hal::SpiSegment& s : segments) {
-    if (!s.tx.empty() && !s.rx.empty() && s.tx.size() != s.rx.size()) {
-      ++counters_.rejected_transfers;
-      return hal::Status::failure(hal::Errc::kInvalidArgument,
-                                  "ADIS16407 mock: segment tx and rx sizes differ");
-    }
-  }
-  finish_self_test_if_due();
-
-  const bool absent =
-      fault(Adis16407Fault::kAbsentAllOnes) || fault(Adis16407Fault::kAbsentAllZeros);
-  const bool mode_bad = spi_.mode != 3;
-  if (mode_bad) ++counters_.mode_violations;
-  bool sclk_bad_seen = false;
-
-  in_burst_ = false;  // chip select falls: a new sequence
-  std::uint16_t din = 0;
-  std::uint16_t dout = 0;
-  int bytes_in_word = 0;
-  bool first = true;
-  bool word_ignored = false;
-  std::uint32_t gap_us = 0;
-
-  auto end_partial_word = [&]() {
-    if (bytes_in_word != 0) {
-      ++counters_.framing_errors;
-      diag_latched_ |= bit(reg::kDiagSpiFail);
-      bytes_in_word = 0;
-      din = 0;
-    }
-  };
-
-  for (const hal::SpiSegment& s : segments) {
-    const std::size_t n = std::max(s.tx.size(), s.rx.size());
-    for (std::size_t j = 0; j < n; ++j) {
-      if (bytes_in_word == 0) {  // a frame starts: the chip's answer is fixed now
-        // tSTALL: a word that starts too soon finds the chip still busy with
-        // the previous one: the shift register still holds the previous
-        // output (stale data) and this word's command is lost.
-        word_ignored = !first && !in_burst_ && gap_us < required_stall_us();
-        if (word_ignored) ++counters_.stall_violations;
-        dout = word_ignored ? last_dout_ : pending_response_;
-        last_dout_ = dout;
-        const std::uint32_t limit = in_burst_          ? reg::kSclkMaxBurstHz
-                                    : low_power_mode() ? reg::kSclkMaxLowPowerHz
-                                                       : reg::kSclkMaxFastHz;
-        const bool sclk_bad = spi_.speed_hz > limit;
-        if (sclk_bad && !sclk_bad_seen) {
-          ++counters_.sclk_violations;
-          sclk_bad_seen = true;
-        }
-        if (mode_bad || sclk_bad) {  // sampled on the wrong edge: shifted by one bit
-          dout = static_cast<std::uint16_t>((dout >> 1) | ((previous_wire_word_ & 1u) << 15));
-        }
-        previous_wire_word_ = last_dout_;
-      }
-      const auto chip_byte =
-          static_cast<std::uint8_t>(bytes_in_word == 0 ? dout >> 8 : dout & 0xFF);
-      if (!s.rx.empty()) s.rx[j] = miso_byte(chip_byte);
-      const std::uint8_t tx_byte = s.tx.empty() ? 0 : s.tx[j];
-      din = static_cast<std::uint16_t>((din << 8) | tx_byte);
-      if (++bytes_in_word == 2) {
-        ++counters_.frames;
-        if (!absent && !word_ignored) process_word(din);
-        first = false;
-        gap_us = 0;
-        bytes_in_word = 0;
-        din = 0;
-      }
-    }
-    gap_us += s.delay_after_us;
-    if (s.release_cs_after) {
-      end_partial_word();
-      in_burst_ = false;
-    }
-  }
-  end_partial_word();
-  in_burst_ = false;
-  return hal::Status::success();
 }
 
 }  // namespace navbox::sim

@@ -5,7 +5,8 @@
 // write carries one byte per frame; read command 0x4200 starts a burst of the
 // 14 output registers), the ND/EA flags, DIAG_STAT latching (clear on read),
 // self test, software reset, the stall-time rule between 16-bit words and
-// the SCLK limits (2 MHz, 1 MHz in burst, 300 kHz in low-power mode).
+// the SCLK limits (2 MHz, 1 MHz in burst, 300 kHz in low-power mode); the
+// framing itself is the pins both ADIS models share (adis_spi/adis_spi_port.hpp).
 //
 // The simulation side feeds it with set_measurement(): values are quantized
 // and saturated to the 14-bit registers, ND is set, a data-ready edge is
@@ -30,27 +31,22 @@
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
 #include "hal/mock/devices/adis16407/adis16407_fault.hpp"
+#include "hal/mock/devices/adis_spi/adis_spi_port.hpp"
 #include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 
 namespace navbox::sim {
 
-/// What the simulated chip saw on its pins; tests read these.
-struct Adis16407ModelCounters {
-  std::uint64_t transfers = 0;
-  std::uint64_t frames = 0;  ///< complete 16-bit words clocked
+/// What the simulated chip saw on its pins (AdisSpiCounters) and in its
+/// registers; tests read these.
+struct Adis16407ModelCounters : AdisSpiCounters {
   std::uint64_t register_reads = 0;
   std::uint64_t register_writes = 0;  ///< byte writes
   std::uint64_t bursts = 0;
-  std::uint64_t stall_violations = 0;    ///< a word came sooner than tSTALL after the previous one
-  std::uint64_t sclk_violations = 0;     ///< SCLK above the limit of the mode in use
-  std::uint64_t mode_violations = 0;     ///< transfers with SPI mode != 3
-  std::uint64_t framing_errors = 0;      ///< chip select released in the middle of a word
-  std::uint64_t rejected_transfers = 0;  ///< malformed segment lists (not clocked at all)
   std::uint64_t samples = 0;             ///< set_measurement calls that produced a sample
   std::uint64_t unmodelled_commands = 0;
 };
 
-class Adis16407Model final : public SimulatedImuChip {
+class Adis16407Model final : public SimulatedImuChip, private AdisFrameChip {
  public:
   struct Options {
     std::uint16_t other_product_id = 0x4040;  ///< answered under kWrongProductId (ADIS16448)
@@ -119,14 +115,22 @@ class Adis16407Model final : public SimulatedImuChip {
   void finish_self_test_if_due();
   void finish_self_test();
   void software_reset();
-  void process_word(std::uint16_t din);
-  std::uint8_t miso_byte(std::uint8_t chip_byte);
   [[nodiscard]] double gyro_dps_per_lsb() const;
+
+  // --- AdisFrameChip: the register side of the SPI pins --------------------
+  void select() override;
+  void deselect() override { in_burst_ = false; }
+  [[nodiscard]] bool in_burst() const override { return in_burst_; }
+  [[nodiscard]] std::uint16_t response() const override { return pending_response_; }
+  void process_word(std::uint16_t din) override;
+  [[nodiscard]] std::uint32_t stall_us() const override { return required_stall_us(); }
+  [[nodiscard]] std::uint32_t sclk_limit_hz() const override;
+  [[nodiscard]] bool restarting() const override { return false; }
+  [[nodiscard]] MisoDrive miso_drive() const override;
+  void framing_error() override;
   [[nodiscard]] bool fault(Adis16407Fault f) const { return active(f); }
 
   Options options_;
-  hal::SpiConfig spi_{};
-  bool spi_configured_ = false;
 
   std::array<std::uint16_t, 64> regs_{};    // by address / 2
   std::array<std::int32_t, 14> out_raw_{};  // output fields, no flags
@@ -138,9 +142,6 @@ class Adis16407Model final : public SimulatedImuChip {
   std::uint16_t pending_response_ = 0;
   bool in_burst_ = false;
   int burst_index_ = 0;
-  std::uint16_t last_dout_ = 0;           // the chip's output in the last frame
-  std::uint16_t previous_wire_word_ = 0;  // for the one-bit shift of a wrong mode/SCLK
-  std::uint64_t prng_state_;
 
   bool self_test_running_ = false;
   std::int64_t self_test_end_ns_ = 0;
@@ -154,6 +155,7 @@ class Adis16407Model final : public SimulatedImuChip {
   void* data_ready_context_ = nullptr;
 
   Adis16407ModelCounters counters_{};
+  AdisSpiPort port_{options_.garbage_seed, counters_};
 };
 
 }  // namespace navbox::sim

@@ -37,7 +37,7 @@ std::uint16_t low_word(std::int32_t v) { return static_cast<std::uint16_t>(stati
 Adis16470Model::Adis16470Model() : Adis16470Model(Options{}) {}
 
 Adis16470Model::Adis16470Model(const Options& options)
-    : options_(options), prng_state_(options.garbage_seed | 1u) {
+    : options_(options) {
   regs_[reg::kFirmRev / 2] = 0x0104;  // firmware 1.04 (BCD)
   regs_[reg::kFirmDm / 2] = 0x0915;
   regs_[reg::kFirmY / 2] = 0x2017;
@@ -215,31 +215,29 @@ void Adis16470Model::software_reset() {
 
 // --- SPI ------------------------------------------------------------------
 
-hal::Status Adis16470Model::configure(const hal::SpiConfig& config) {
-  if (config.mode > 3 || config.speed_hz == 0) {
-    return hal::Status::failure(hal::Errc::kInvalidArgument,
-                                "ADIS16470 mock: SPI mode must be 0..3 and speed > 0");
-  }
-  if (config.bits_per_word != 8) {
-    return hal::Status::failure(hal::Errc::kUnsupported,
-                                "ADIS16470 mock: bits_per_word must be 8 (MSB-first bytes)");
-  }
-  spi_ = config;
-  spi_configured_ = true;
-  return hal::Status::success();
+hal::Status Adis16470Model::configure(const hal::SpiConfig& config) { return port_.configure(config); }
+
+hal::Status Adis16470Model::transfer(std::span<const hal::SpiSegment> segments) {
+  return port_.transfer(segments, *this);
 }
 
-std::uint8_t Adis16470Model::miso_byte(std::uint8_t chip_byte) {
-  if (fault(Adis16470Fault::kAbsentAllOnes)) return 0xFF;
-  if (fault(Adis16470Fault::kAbsentAllZeros)) return 0x00;
-  if (fault(Adis16470Fault::kMisoGarbage)) {
-    prng_state_ ^= prng_state_ << 13;  // xorshift64
-    prng_state_ ^= prng_state_ >> 7;
-    prng_state_ ^= prng_state_ << 17;
-    return static_cast<std::uint8_t>(prng_state_ >> 24);
-  }
-  return chip_byte;
+void Adis16470Model::select() {
+  finish_timed_operations();
+  in_burst_ = false;  // chip select falls: a new sequence
 }
+
+std::uint32_t Adis16470Model::stall_us() const { return reg::kStallUs; }
+
+std::uint32_t Adis16470Model::sclk_limit_hz() const { return in_burst_ ? reg::kSclkMaxBurstHz : reg::kSclkMaxHz; }
+
+MisoDrive Adis16470Model::miso_drive() const {
+  if (fault(Adis16470Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
+  if (fault(Adis16470Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
+  if (fault(Adis16470Fault::kMisoGarbage)) return MisoDrive::kGarbage;
+  return MisoDrive::kChip;
+}
+
+void Adis16470Model::framing_error() { diag_latched_ |= bit(reg::kDiagSpiError); }
 
 void Adis16470Model::start_burst() {
   ++counters_.bursts;
@@ -281,92 +279,6 @@ void Adis16470Model::process_word(std::uint16_t din) {
     return;
   }
   pending_response_ = read_register(address);
-}
-
-hal::Status Adis16470Model::transfer(std::span<const hal::SpiSegment> segments) {
-  ++counters_.transfers;
-  if (!spi_configured_) {
-    ++counters_.rejected_transfers;
-    return hal::Status::failure(hal::Errc::kClosed, "ADIS16470 mock: transfer() before configure()");
-  }
-  if (segments.size() > kMaxSegments) {
-    ++counters_.rejected_transfers;
-    return hal::Status::failure(hal::Errc::kInvalidArgument, "ADIS16470 mock: too many segments");
-  }
-  for (const hal::SpiSegment& s : segments) {
-    if (!s.tx.empty() && !s.rx.empty() && s.tx.size() != s.rx.size()) {
-      ++counters_.rejected_transfers;
-      return hal::Status::failure(hal::Errc::kInvalidArgument,
-                                  "ADIS16470 mock: segment tx and rx sizes differ");
-    }
-  }
-  finish_timed_operations();
-
-  const bool absent = fault(Adis16470Fault::kAbsentAllOnes) || fault(Adis16470Fault::kAbsentAllZeros);
-  const bool restarting = resetting();
-  const bool mode_bad = spi_.mode != 3;
-  if (mode_bad) ++counters_.mode_violations;
-  bool sclk_bad_seen = false;
-
-  in_burst_ = false;  // chip select falls: a new sequence
-  std::uint16_t din = 0, dout = 0, previous_dout = pending_response_;
-  int bytes_in_word = 0;
-  bool first = true, word_ignored = false;
-  std::uint32_t gap_us = 0;
-
-  auto end_partial_word = [&]() {
-    if (bytes_in_word != 0) {
-      ++counters_.framing_errors;
-      diag_latched_ |= bit(reg::kDiagSpiError);
-      bytes_in_word = 0;
-      din = 0;
-    }
-  };
-
-  for (const hal::SpiSegment& s : segments) {
-    const std::size_t n = std::max(s.tx.size(), s.rx.size());
-    for (std::size_t j = 0; j < n; ++j) {
-      if (bytes_in_word == 0) {  // a frame starts: the chip's answer is fixed now
-        // tSTALL: outside a burst, a word that starts too soon finds the chip
-        // still busy: it shifts out its previous output again and loses this
-        // word's command.
-        word_ignored = restarting || (!first && !in_burst_ && gap_us < reg::kStallUs);
-        if (restarting) ++counters_.frames_during_reset;
-        else if (word_ignored) ++counters_.stall_violations;
-        dout = restarting ? 0 : word_ignored ? previous_dout : pending_response_;
-        const std::uint32_t limit = in_burst_ ? reg::kSclkMaxBurstHz : reg::kSclkMaxHz;
-        const bool sclk_bad = spi_.speed_hz > limit;
-        if (sclk_bad && !sclk_bad_seen) {
-          ++counters_.sclk_violations;
-          sclk_bad_seen = true;
-        }
-        const std::uint16_t wire = dout;
-        if (mode_bad || sclk_bad) {  // sampled on the wrong edge: shifted by one bit
-          dout = static_cast<std::uint16_t>((dout >> 1) | ((previous_dout & 1u) << 15));
-        }
-        previous_dout = wire;
-      }
-      const auto chip_byte = static_cast<std::uint8_t>(bytes_in_word == 0 ? dout >> 8 : dout & 0xFF);
-      if (!s.rx.empty()) s.rx[j] = miso_byte(chip_byte);
-      din = static_cast<std::uint16_t>((din << 8) | (s.tx.empty() ? 0 : s.tx[j]));
-      if (++bytes_in_word == 2) {
-        ++counters_.frames;
-        if (!absent && !word_ignored) process_word(din);
-        first = false;
-        gap_us = 0;
-        bytes_in_word = 0;
-        din = 0;
-      }
-    }
-    gap_us += s.delay_after_us;
-    if (s.release_cs_after) {
-      end_partial_word();
-      in_burst_ = false;
-    }
-  }
-  end_partial_word();
-  in_burst_ = false;
-  return hal::Status::success();
 }
 
 }  // namespace navbox::sim

@@ -7,7 +7,8 @@
 // words, TEMP_OUT, DATA_CNTR and the checksum, DIAG_STAT latching (clear on
 // read, also by a burst), DEC_RATE, the bias registers, self test, software
 // reset (193 ms without an answer), the 16 µs stall rule between 16-bit words
-// outside a burst and the SCLK limits (2 MHz, 1 MHz in a burst).
+// outside a burst and the SCLK limits (2 MHz, 1 MHz in a burst); the framing
+// itself is the pins both ADIS models share (adis_spi/adis_spi_port.hpp).
 //
 // The simulation side feeds it with set_measurement() at the output rate
 // (2000 / (DEC_RATE + 1) SPS): values are quantized to the 32-bit
@@ -32,28 +33,22 @@
 
 #include "hal/interfaces/clock.hpp"
 #include "hal/mock/devices/adis16470/adis16470_fault.hpp"
+#include "hal/mock/devices/adis_spi/adis_spi_port.hpp"
 #include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 
 namespace navbox::sim {
 
-/// What the simulated chip saw on its pins; tests read these.
-struct Adis16470ModelCounters {
-  std::uint64_t transfers = 0;
-  std::uint64_t frames = 0;  ///< complete 16-bit words clocked
+/// What the simulated chip saw on its pins (AdisSpiCounters) and in its
+/// registers; tests read these.
+struct Adis16470ModelCounters : AdisSpiCounters {
   std::uint64_t register_reads = 0;
   std::uint64_t register_writes = 0;  ///< byte writes
   std::uint64_t bursts = 0;
-  std::uint64_t stall_violations = 0;    ///< a word came sooner than tSTALL after the previous one
-  std::uint64_t sclk_violations = 0;     ///< SCLK above the limit of the mode in use
-  std::uint64_t mode_violations = 0;     ///< transfers with SPI mode != 3
-  std::uint64_t framing_errors = 0;      ///< chip select released in the middle of a word
-  std::uint64_t rejected_transfers = 0;  ///< malformed segment lists (not clocked at all)
-  std::uint64_t frames_during_reset = 0; ///< words clocked while the chip restarts
   std::uint64_t samples = 0;             ///< set_measurement calls that produced a sample
   std::uint64_t unmodelled_commands = 0;
 };
 
-class Adis16470Model final : public SimulatedImuChip {
+class Adis16470Model final : public SimulatedImuChip, private AdisFrameChip {
  public:
   struct Options {
     std::uint16_t other_product_id = 0x405B;  ///< answered under kWrongProductId (ADIS16475)
@@ -107,13 +102,21 @@ class Adis16470Model final : public SimulatedImuChip {
   void finish_timed_operations();
   void software_reset();
   void start_burst();
-  void process_word(std::uint16_t din);
-  std::uint8_t miso_byte(std::uint8_t chip_byte);
   [[nodiscard]] std::int64_t bias32(std::uint8_t low_address) const;
 
+  // --- AdisFrameChip: the register side of the SPI pins --------------------
+  void select() override;
+  void deselect() override { in_burst_ = false; }
+  [[nodiscard]] bool in_burst() const override { return in_burst_; }
+  [[nodiscard]] std::uint16_t response() const override { return pending_response_; }
+  void process_word(std::uint16_t din) override;
+  [[nodiscard]] std::uint32_t stall_us() const override;
+  [[nodiscard]] std::uint32_t sclk_limit_hz() const override;
+  [[nodiscard]] bool restarting() const override { return resetting(); }
+  [[nodiscard]] MisoDrive miso_drive() const override;
+  void framing_error() override;
+
   Options options_;
-  hal::SpiConfig spi_{};
-  bool spi_configured_ = false;
 
   std::array<std::uint16_t, 64> regs_{};  // by address / 2: control, calibration, ids
   std::array<std::int32_t, 6> inertial32_{};  // X/Y/Z gyro, X/Y/Z accel: OUT << 16 | LOW
@@ -127,7 +130,6 @@ class Adis16470Model final : public SimulatedImuChip {
   bool in_burst_ = false;
   int burst_index_ = 0;
   std::array<std::uint16_t, 10> burst_{};  // the burst's words, fixed when it starts
-  std::uint64_t prng_state_;
 
   bool self_test_running_ = false;
   std::int64_t self_test_end_ns_ = 0;
@@ -138,6 +140,7 @@ class Adis16470Model final : public SimulatedImuChip {
   void* data_ready_context_ = nullptr;
 
   Adis16470ModelCounters counters_{};
+  AdisSpiPort port_{options_.garbage_seed, counters_};
 };
 
 }  // namespace navbox::sim
