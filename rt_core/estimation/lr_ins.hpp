@@ -131,14 +131,14 @@ struct LrInsCounters {
   std::uint64_t imu_steps_without_covariance = 0;  ///< IMU record ring overflowed
 };
 
-template <typename S, typename Cov = math::UdCovariance<S, kStateCapacity, kNoiseCapacity>>
+template <typename S, typename Cov = math::UdCovariance<S, kFactorCapacity, kNoiseCapacity>>
 class LrIns {
  public:
   using Scalar = S;
   using Covariance = Cov;
-  using Vector = Eigen::Matrix<S, kStateCapacity, 1>;
+  using Vector = Eigen::Matrix<S, Cov::kCapacity, 1>;
   using Result = std::optional<Rejection>;  ///< empty: accepted
-  static_assert(Cov::kCapacity == kStateCapacity && Cov::kMaxNoise >= kNoiseCapacity);
+  static_assert(Cov::kCapacity >= kStateCapacity && Cov::kMaxNoise >= kNoiseCapacity);
 
   explicit LrIns(const LrInsOptions& options) : options_(options) {
     extrinsics_.p_body_cam_m = options.camera.p_body_cam;
@@ -182,9 +182,8 @@ class LrIns {
   [[nodiscard]] const RejectionCounters& rejections() const { return rejections_; }
   [[nodiscard]] const LrInsCounters& counters() const { return counters_; }
   [[nodiscard]] std::uint32_t frame_id() const { return frame_id_; }
-  [[nodiscard]] std::optional<std::uint32_t> reference_landmark() const {
-    return reference_prf_ ? std::optional<std::uint32_t>(reference_prf_->landmark) : std::nullopt;
-  }
+  /// The landmark the frame was switched into, while its slot is held.
+  [[nodiscard]] std::optional<std::uint32_t> reference_landmark() const { return reference_landmark_; }
   [[nodiscard]] std::optional<int> prf_slot(std::uint32_t landmark) const;
   [[nodiscard]] std::optional<int> clone_slot(std::uint32_t line, std::uint64_t seq) const;
   /// Switch events since the last call (at most one per cycle).
@@ -252,26 +251,14 @@ class LrIns {
 
   // Reference switch (lr_ins_switch.hpp).
   void build_switch_rows(const SwitchTransform<double>& t, const std::array<Slot<double>, kMaxSlots>& next,
-                         int count, int switch_slot);
+                         const std::array<int, kMaxSlots>& order, int count, int switch_slot);
   void add_staged_row(int final_row, S coefficient, int staged_row);
   void apply_switch_to_direct_states(const SwitchTransform<double>& t);
-  /// The landmark of the current frame after a switch into a PRF: its pose in
-  /// this frame (position zero by definition) and the attitude uncertainty the
-  /// switch left it (the tilt after a yaw-only switch, none after a full one).
-  /// Its observations are absolute pose measurements (Paper 4 §3.3).
-  struct ReferencePrf {
-    std::uint32_t landmark = 0;
-    math::Quat<double> q_nav = math::Quat<double>::Identity();
-    math::Mat3<double> att_cov = math::Mat3<double>::Zero();
-  };
-  [[nodiscard]] ReferencePrf reference_prf_after(const SwitchTransform<double>& t, const math::Quat<double>& q_nav_ref,
-                                                 const math::Mat3<double>& att_cov_ref) const;
 
   // Updates (lr_ins_updates.hpp).
   Outcome process(const Measurement& m);
   Outcome process_delta_pose(const DeltaPose& m);
   Outcome process_prf(const PrfObservation& m);
-  Outcome process_reference_prf(const PrfObservation& m, int clone_slot);
   Outcome process_baro(const BaroSample& m);
   void gravity_update();
   math::UpdateResult update(int rows, const Vec6<S>& residual, const Mat6<S>& r, double gate);
@@ -305,7 +292,7 @@ class LrIns {
   std::optional<PendingAugmentation> augmentation_;
   std::optional<PendingSwitch> switch_;
   std::uint64_t reference_clones_ = 0;  ///< seq of the last pose reference clone
-  std::optional<ReferencePrf> reference_prf_;
+  std::optional<std::uint32_t> reference_landmark_;  ///< the frame's landmark, its slot held
   std::optional<SwitchEvent> switch_event_;
   std::uint32_t frame_id_ = 0;
   int cycles_since_gravity_ = 0;
@@ -324,7 +311,7 @@ class LrIns {
   typename PredictionInterval<S>::Joint joint_noise_, joint_u_;
   Eigen::Matrix<S, PredictionInterval<S>::kMaxJoint, 1> joint_d_;
   typename Cov::Prediction staged_;  ///< prediction before a reference switch is composed
-  math::MeasurementRows<S, kStateCapacity> h_;
+  math::MeasurementRows<S, Cov::kCapacity> h_;
   Vector delta_;
 };
 

@@ -32,7 +32,7 @@ bool LrIns<S, Cov>::initialize(const DirectState<double>& x0, std::int64_t t_ns,
   prf_holder_ = HolderState{};
   augmentation_.reset();
   switch_.reset();
-  reference_prf_.reset();
+  reference_landmark_.reset();
   switch_event_.reset();
   frame_id_ = 0;
   cycles_since_gravity_ = 0;

@@ -33,11 +33,12 @@ void LrIns<S, Cov>::plan_slots(int triggers_due, bool augmenting, bool& pose_clo
                            (augmentation_ && augmentation_->clone_slot == i);
     if (keep[std::size_t(i)]) (s.kind == SlotKind::kClone ? clones : prfs) += 1;
   }
-  if (augmenting && prfs >= kMaxPrfs) {
+  // The oldest PRF goes, the frame's own landmark only when it is the only one.
+  for (int pass = 0; pass < 2 && augmenting && prfs >= kMaxPrfs; ++pass) {
     for (int i = slot_count_ - 1; i >= 0; --i) {
       const auto& s = slots_[std::size_t(i)];
-      const bool target = is_switch_target(s);
-      if (s.kind == SlotKind::kPrf && keep[std::size_t(i)] && !target) {
+      const bool reference = pass == 0 && reference_landmark_ == s.landmark;
+      if (s.kind == SlotKind::kPrf && keep[std::size_t(i)] && !is_switch_target(s) && !reference) {
         keep[std::size_t(i)] = false;
         --prfs;
         ++counters_.prfs_dropped;
@@ -263,15 +264,15 @@ void LrIns<S, Cov>::cycle() {
 
   std::optional<SwitchTransform<double>> transform;
   int switch_slot = -1;
+  // The slots after a switch, as indices into next: a PRF target stays, right
+  // after the slots this prediction computes (taps, augmentation), so that its
+  // rows are triangularized with theirs and the poses re-expressed above it
+  // keep their unmixable triples; a pose-clone target goes.
+  std::array<int, kMaxSlots> order{};
+  int kept = 0;
+  int reference_out = -1;
   SlotPose<double> ref{};
-  math::Mat3<double> ref_att_cov = math::Mat3<double>::Zero();  // a PRF target's, before the switch
   if (switching) {
-    for (int i = 0; i < slot_count_; ++i) {
-      if (!is_switch_target(slots_[std::size_t(i)]) || !switch_->into_prf) continue;
-      math::Mat3<S> b;
-      cov_.covariance_block(slot_index(i) + kSlotAtt, slot_index(i) + kSlotAtt, b);
-      ref_att_cov = b.template cast<double>();
-    }
     for (int i = 0; i < count; ++i) {
       if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
     }
@@ -282,10 +283,19 @@ void LrIns<S, Cov>::cycle() {
       cov_.prediction() = staged_;
     } else {
       ref = next[std::size_t(switch_slot)].pose;
-    }
-    if (switch_) {
+      const int lead = taps + aug;
+      for (int i = 0; i < lead; ++i) {
+        if (i != switch_slot) order[std::size_t(kept++)] = i;
+      }
+      if (switch_->into_prf) {
+        reference_out = kept;
+        order[std::size_t(kept++)] = switch_slot;
+      }
+      for (int i = lead; i < count; ++i) {
+        if (i != switch_slot) order[std::size_t(kept++)] = i;
+      }
       transform = switch_transform<double>(ref, switch_->rotation);
-      build_switch_rows(*transform, next, count, switch_slot);
+      build_switch_rows(*transform, next, order, kept, switch_slot);
     }
   }
   if (!cov_.predict()) {
@@ -300,12 +310,14 @@ void LrIns<S, Cov>::cycle() {
     augmentation_.reset();
   }
   if (pose_clone) switch_->reference_cloned = true;  // the switch is ready for the next cycle
-  if (switch_slot >= 0) {
-    for (int i = switch_slot; i + 1 < count; ++i) next[std::size_t(i)] = next[std::size_t(i + 1)];
-    --count;
+  if (transform) {
+    for (int k = 0; k < kept; ++k) slots_[std::size_t(k)] = next[std::size_t(order[std::size_t(k)])];
+    slot_count_ = kept;
+  } else {
+    slots_ = next;
+    slot_count_ = count;
   }
-  slots_ = next;
-  slot_count_ = count;
+  if (reference_landmark_ && !prf_slot(*reference_landmark_)) reference_landmark_.reset();  // dropped
   t_predicted_ns_ = t_imu_ns_;
   if (augmentation_) {  // waited: its clone (held above) has a new place
     const PrfObservation& obs = augmentation_->observation;
@@ -330,8 +342,13 @@ void LrIns<S, Cov>::cycle() {
     e.p_ref_nav_m = transform->p_ref_nav_m.template cast<double>();
     e.r_apply = transform->r_apply.template cast<double>();
     switch_event_ = e;
-    reference_prf_.reset();
-    if (switch_->into_prf) reference_prf_ = reference_prf_after(*transform, ref.q_nav, ref_att_cov);
+    reference_landmark_.reset();
+    if (reference_out >= 0) {
+      reference_landmark_ = switch_->landmark;
+      // Its position is exact (zero) from now on: the first estimate is the estimate.
+      Slot<double>& r = slots_[std::size_t(reference_out)];
+      r.p_first_nav_m = r.pose.p_nav_m;
+    }
     switch_.reset();
   }
 

@@ -1,8 +1,11 @@
 // LrIns: the reference switch composed into the generalized prediction
 // (Paper 4 eqs. 19-20). The staged prediction (propagation, clones,
 // augmentation, marginalization) is multiplied from the left by the sparse
-// switch Jacobian; the switch target (a PRF, or the clone of the body pose a
-// switch into the current pose takes the cycle before) has no row, so it is
+// switch Jacobian. A PRF target stays a slot: the landmark in the new frame,
+// at the origin with the attitude error the frame leaves it (its tilt after a
+// yaw-only switch, none after a full one), so its observations keep their
+// correlations with the rest (Paper 4 §3.3: an absolute pose measurement).
+// The clone a switch into the current pose goes into has no row: it is
 // marginalized in the same triangularization. Included by lr_ins.hpp only.
 #pragma once
 
@@ -22,11 +25,12 @@ void LrIns<S, Cov>::add_staged_row(int final_row, S coefficient, int staged_row)
 
 template <typename S, typename Cov>
 void LrIns<S, Cov>::build_switch_rows(const SwitchTransform<double>& t,
-                                      const std::array<Slot<double>, kMaxSlots>& next, int count,
+                                      const std::array<Slot<double>, kMaxSlots>& next,
+                                      const std::array<int, kMaxSlots>& order, int count,
                                       int switch_slot) {
   const auto& st = staged_;
   auto& pr = cov_.prediction();
-  const int m = st.new_size - kSlotSize;
+  const int m = kMainSize + kSlotSize * count;  // count: the slots after the switch, in `order`
   pr.reset(st.old_size, m, m, st.noise_count);
   pr.q.head(st.noise_count) = st.q.head(st.noise_count);
   const int ref_p = slot_index(switch_slot) + kSlotPos;
@@ -61,26 +65,13 @@ void LrIns<S, Cov>::build_switch_rows(const SwitchTransform<double>& t,
   add(kVel, rt * math::skew<double>(x_.v_nav_body_mps) * t.j_att, ref_att);
   add(kAccBias, math::Mat3<double>::Identity(), kAccBias);
   add(kGyroBias, math::Mat3<double>::Identity(), kGyroBias);
-  int out = 0;
-  for (int i = 0; i < count; ++i) {
-    if (i == switch_slot) continue;
-    const int f = slot_index(out++), s = slot_index(i);
+  // The kept PRF target among them: its own rows cancel to zero position and
+  // an attitude error R^T (I - J) dsigma_ref.
+  for (int out = 0; out < count; ++out) {
+    const int i = order[std::size_t(out)];
+    const int f = slot_index(out), s = slot_index(i);
     add_pose(f + kSlotPos, f + kSlotAtt, s + kSlotPos, s + kSlotAtt, next[std::size_t(i)].pose.p_nav_m);
   }
-}
-
-/// The landmark a switch went into, as the new frame sees it: at the origin,
-/// oriented R^T q_ref, with the attitude error the frame leaves it,
-/// C (I - J) dsigma_ref (the tilt after a yaw-only switch, none after a full one).
-template <typename S, typename Cov>
-auto LrIns<S, Cov>::reference_prf_after(const SwitchTransform<double>& t, const math::Quat<double>& q_nav_ref,
-                                        const math::Mat3<double>& att_cov_ref) const -> ReferencePrf {
-  const math::Mat3<double> a = t.r_apply.transpose() * (math::Mat3<double>::Identity() - t.j_att);
-  ReferencePrf r;
-  r.landmark = switch_->landmark;
-  r.q_nav = t.orientation(q_nav_ref);
-  r.att_cov = a * att_cov_ref * a.transpose();
-  return r;
 }
 
 template <typename S, typename Cov>

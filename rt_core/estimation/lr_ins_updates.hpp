@@ -13,7 +13,7 @@ void LrIns<S, Cov>::clear_h(int rows) {
 /// and every slot; the error state is then zero again.
 template <typename S, typename Cov>
 void LrIns<S, Cov>::apply_correction() {
-  const Eigen::Matrix<double, kStateCapacity, 1> delta = delta_.template cast<double>();
+  const Eigen::Matrix<double, Cov::kCapacity, 1> delta = delta_.template cast<double>();
   x_.p_nav_body_m += delta.template segment<3>(kPos);
   x_.v_nav_body_mps += delta.template segment<3>(kVel);
   dp_since_prediction_m_ += delta.template segment<3>(kPos);
@@ -98,7 +98,6 @@ auto LrIns<S, Cov>::process_prf(const PrfObservation& m) -> Outcome {
     return Outcome::kRejected;
   }
   prf_holder_.last_end_ns = std::max(prf_holder_.last_end_ns, slots_[std::size_t(*cz)].t_ns);
-  if (reference_prf_ && reference_prf_->landmark == m.landmark) return process_reference_prf(m, *cz);
   const auto prf = prf_slot(m.landmark);
   if (!prf) {
     // First sighting: augment the PRF inside the next prediction (eqs. 16-17).
@@ -108,35 +107,20 @@ auto LrIns<S, Cov>::process_prf(const PrfObservation& m) -> Outcome {
   }
   const Slot<double>& sz = slots_[std::size_t(*cz)];
   const Slot<double>& sp = slots_[std::size_t(*prf)];
-  const TwoSlotModel<double> model = prf_pose_model<double>(
-      sz.pose, sp.pose, extrinsics_, m.p_cam_prf, m.q_cam_prf, linearization_baseline(sz, sp));
+  // The frame's own landmark (Paper 4 §3.3: an absolute pose measurement):
+  // its pose is known up to the tilt a yaw-only switch leaves, pose and yaw
+  // are observable, there is no null space to keep: the Jacobians are taken
+  // at the current estimate.
+  const bool reference = reference_landmark_ == m.landmark;
+  const math::Vec3<double> baseline = reference ? sp.pose.p_nav_m - sz.pose.p_nav_m : linearization_baseline(sz, sp);
+  const TwoSlotModel<double> model =
+      prf_pose_model<double>(sz.pose, sp.pose, extrinsics_, m.p_cam_prf, m.q_cam_prf, baseline);
   clear_h(6);
   h_.template block<6, 6>(0, slot_index(*cz)) = model.h_first.template cast<S>();
   h_.template block<6, 6>(0, slot_index(*prf)) = model.h_second.template cast<S>();
   const auto res = update(6, model.residual.template cast<S>(), m.covariance.cast<S>(), options_.gate_chi2_6);
   if (res.status != math::UpdateStatus::kApplied) return Outcome::kRejected;
-  ++counters_.prf_updates;
-  return Outcome::kApplied;
-}
-
-/// An observation of the landmark the frame was switched into: eq. 18 with
-/// the PRF at the origin, an absolute pose measurement (Paper 4 §3.3). The
-/// attitude uncertainty the switch left the landmark adds to the noise;
-/// Jacobians at the current estimate (the reference makes pose and yaw
-/// observable, there is no null space to keep).
-template <typename S, typename Cov>
-auto LrIns<S, Cov>::process_reference_prf(const PrfObservation& m, int clone_slot) -> Outcome {
-  const SlotPose<double> origin{math::Vec3<double>::Zero(), reference_prf_->q_nav};
-  const TwoSlotModel<double> model = prf_pose_model<double>(
-      slots_[std::size_t(clone_slot)].pose, origin, extrinsics_, m.p_cam_prf, m.q_cam_prf);
-  Mat6<double> r = m.covariance;
-  const math::Mat3<double> rot = model.h_second.template block<3, 3>(3, 3);  // N -> C
-  r.template bottomRightCorner<3, 3>() += rot * reference_prf_->att_cov * rot.transpose();
-  clear_h(6);
-  h_.template block<6, 6>(0, slot_index(clone_slot)) = model.h_first.template cast<S>();
-  const auto res = update(6, model.residual.template cast<S>(), r.cast<S>(), options_.gate_chi2_6);
-  if (res.status != math::UpdateStatus::kApplied) return Outcome::kRejected;
-  ++counters_.reference_prf_updates;
+  ++(reference ? counters_.reference_prf_updates : counters_.prf_updates);
   return Outcome::kApplied;
 }
 

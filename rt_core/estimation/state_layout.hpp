@@ -25,6 +25,12 @@ inline constexpr int kMaxClones = 12;
 inline constexpr int kMaxPrfs = 2;
 inline constexpr int kMaxSlots = kMaxClones + kMaxPrfs;
 inline constexpr int kStateCapacity = kMainSize + kSlotSize * kMaxSlots;  // 99
+/// The UD factor's storage: one slot more than the state, for the old pose of
+/// a PRF a switch goes into. The switch keeps the landmark as a slot of the
+/// new frame (its rows a function of that old pose, which sits at the peak of
+/// the triangle until the prediction marginalizes it), so at full capacity
+/// the prediction briefly holds kStateCapacity + kSlotSize states.
+inline constexpr int kFactorCapacity = kStateCapacity + kSlotSize;  // 105
 
 /// Clones that can be taken inside one prediction (triggers between two cycles).
 inline constexpr int kMaxClonesPerCycle = 3;

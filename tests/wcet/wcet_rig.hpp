@@ -34,7 +34,7 @@ enum class SlotOrder { kClonesAtPeak, kPrfsAtPeak };
 /// The product filter's covariance backend (another one can be timed instead).
 template <typename S>
 using ProductCovariance =
-    math::UdCovariance<S, estimation::kStateCapacity, estimation::kNoiseCapacity>;
+    math::UdCovariance<S, estimation::kFactorCapacity, estimation::kNoiseCapacity>;
 
 /// A filter and the next trigger sequence number of its camera line.
 template <typename S, typename Cov = ProductCovariance<S>>

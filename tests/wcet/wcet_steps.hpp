@@ -161,8 +161,8 @@ class DeltaPoseUpdateStep final : public Step {
       : Step(std::move(name), std::move(what)),
         saved_(std::make_unique<Cov>(f.covariance())),
         work_(std::make_unique<Cov>(f.covariance())),
-        h_(std::make_unique<math::MeasurementRows<S, estimation::kStateCapacity>>()),
-        delta_(std::make_unique<Eigen::Matrix<S, estimation::kStateCapacity, 1>>()),
+        h_(std::make_unique<math::MeasurementRows<S, Cov::kCapacity>>()),
+        delta_(std::make_unique<Eigen::Matrix<S, Cov::kCapacity, 1>>()),
         measurement_(rig.delta_pose(f, seq1, seq2, {seq1})),
         gate_(rig.options().gate_chi2_6) {
     slot1_ = *f.clone_slot(WcetRig<S, Cov>::kLine, seq1);
@@ -209,8 +209,8 @@ class DeltaPoseUpdateStep final : public Step {
 
  private:
   std::unique_ptr<Cov> saved_, work_, copy_ = std::make_unique<Cov>(*saved_);
-  std::unique_ptr<math::MeasurementRows<S, estimation::kStateCapacity>> h_;
-  std::unique_ptr<Eigen::Matrix<S, estimation::kStateCapacity, 1>> delta_;
+  std::unique_ptr<math::MeasurementRows<S, Cov::kCapacity>> h_;
+  std::unique_ptr<Eigen::Matrix<S, Cov::kCapacity, 1>> delta_;
   estimation::DeltaPose measurement_;
   double gate_;
   int slot1_ = 0, slot2_ = 0;
@@ -314,11 +314,11 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
     ExpectedEffect e;
     e.counters.predictions = 1;
     e.counters.switches = 1;
-    e.slots = estimation::kMaxSlots - 1;
-    e.states = estimation::kStateCapacity - estimation::kSlotSize;
+    e.slots = estimation::kMaxSlots;
+    e.states = estimation::kStateCapacity;
     add("reference_switch",
-        "cycle at 99 states with a full-rotation switch into a PRF (eqs. 19-20; the target PRF is "
-        "marginalized)",
+        "cycle at 99 states with a full-rotation switch into a PRF (eqs. 19-20; the target PRF "
+        "stays, the frame's landmark at the origin)",
         std::move(st), std::move(in), e);
   }
   {

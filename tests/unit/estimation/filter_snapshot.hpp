@@ -13,7 +13,8 @@ template <typename F>
 Eigen::MatrixXd dense_covariance(const F& f) {
   using S = typename F::Scalar;
   const int n = f.covariance().size();
-  auto p = std::make_unique<Eigen::Matrix<S, kStateCapacity, kStateCapacity>>();
+  constexpr int kCapacity = F::Covariance::kCapacity;
+  auto p = std::make_unique<Eigen::Matrix<S, kCapacity, kCapacity>>();
   p->setZero();
   f.covariance().to_dense(*p);
   return p->topLeftCorner(n, n).template cast<double>();
@@ -141,7 +142,9 @@ inline double covariance_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& 
 }
 
 /// State difference relative to (|value| + sigma) of the reference b, over the
-/// direct state and every slot pose; attitude differences relative to sigma.
+/// direct state and every slot pose; attitude differences relative to sigma
+/// plus 1 µrad: the frame's landmark has an exact yaw (sigma 0), where two
+/// quaternions differ by their rounding (~1e-16 rad).
 inline double state_error(const Snapshot& a, const Snapshot& b) {
   double e = 0.0;
   auto sigma = [&](int i) { return std::sqrt(std::max(b.p(i, i), 0.0)); };
@@ -151,7 +154,7 @@ inline double state_error(const Snapshot& a, const Snapshot& b) {
   };
   auto att = [&](const Quat& qa, const Quat& qb, int i0) {
     const Vec3 d = attitude_difference(qa, qb);
-    for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(d(k)) / (sigma(i0 + k) + 1e-9));
+    for (int k = 0; k < 3; ++k) e = std::max(e, std::abs(d(k)) / (sigma(i0 + k) + 1e-6));
   };
   vec(a.x.p_nav_body_m, b.x.p_nav_body_m, kPos);
   vec(a.x.v_nav_body_mps, b.x.v_nav_body_mps, kVel);

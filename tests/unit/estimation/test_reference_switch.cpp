@@ -2,8 +2,9 @@
 // the current pose (yaw-only, full, identity). With no IMU data between the
 // last cycle and the switch cycle the prediction is the switch alone, so the
 // new covariance must be M P M^T with M the linearization documented in
-// reference_switch.hpp; plus the bookkeeping (slot gone, frame id, event),
-// gravity in the new frame, and the estimate relative to the true landmark.
+// reference_switch.hpp; plus the bookkeeping (a PRF target stays as the
+// frame's landmark, a pose clone goes; frame id, event), gravity in the new
+// frame, and the estimate relative to the true landmark.
 #include <gtest/gtest.h>
 
 #include "rt_core/estimation/reference_switch.hpp"
@@ -14,15 +15,29 @@ namespace {
 
 const SlotPose<double> kLandmark{Vec3(2.0, 1.0, -0.5), euler_q(0.25, -0.15, 0.8)};
 
+/// The slots after a switch with no clone or augmentation in its prediction,
+/// as indices into the slots before it: a PRF reference first (the frame's
+/// landmark), then the others in their order; a pose clone reference goes.
+std::vector<int> slots_after_switch(int slots, int ref_slot, bool keep_ref) {
+  std::vector<int> order;
+  if (keep_ref) order.push_back(ref_slot);
+  for (int i = 0; i < slots; ++i) {
+    if (i != ref_slot) order.push_back(i);
+  }
+  return order;
+}
+
 /// The documented switch Jacobian from the pre-switch layout (snapshot s) to
-/// the post-switch layout; ref_slot < 0: the reference is the main pose.
-Eigen::MatrixXd switch_matrix(const Snapshot& s, int ref_slot, const SwitchTransform<double>& t) {
+/// the post-switch layout, the slots in `order`: the kept reference's own rows
+/// cancel to zero position and an attitude error R^T (I - J) dsigma_ref.
+Eigen::MatrixXd switch_matrix(const Snapshot& s, int ref_slot, const std::vector<int>& order,
+                              const SwitchTransform<double>& t) {
   const int n = int(s.p.rows());
-  const int m = n - (ref_slot >= 0 ? kSlotSize : 0);
+  const int m = kMainSize + kSlotSize * int(order.size());
   Eigen::MatrixXd j = Eigen::MatrixXd::Zero(m, n);
   const Mat3 rt = t.r_apply.transpose();
-  const int rp = ref_slot >= 0 ? slot_index(ref_slot) + kSlotPos : kPos;
-  const int ra = ref_slot >= 0 ? slot_index(ref_slot) + kSlotAtt : kAtt;
+  const int rp = slot_index(ref_slot) + kSlotPos;
+  const int ra = slot_index(ref_slot) + kSlotAtt;
   auto pose_rows = [&](int row_p, int row_a, int col_p, int col_a, const Vec3& p) {
     j.block<3, 3>(row_p, col_p) += rt;
     j.block<3, 3>(row_p, rp) -= rt;
@@ -35,10 +50,9 @@ Eigen::MatrixXd switch_matrix(const Snapshot& s, int ref_slot, const SwitchTrans
   j.block<3, 3>(kVel, ra) += rt * math::skew<double>(s.x.v_nav_body_mps) * t.j_att;
   j.block<3, 3>(kAccBias, kAccBias).setIdentity();
   j.block<3, 3>(kGyroBias, kGyroBias).setIdentity();
-  int out = 0;
-  for (int i = 0; i < int(s.slots.size()); ++i) {
-    if (i == ref_slot) continue;
-    const int f = slot_index(out++), c = slot_index(i);
+  for (int out = 0; out < int(order.size()); ++out) {
+    const int i = order[std::size_t(out)];
+    const int f = slot_index(out), c = slot_index(i);
     pose_rows(f + kSlotPos, f + kSlotAtt, c + kSlotPos, c + kSlotAtt,
               s.slots[std::size_t(i)].pose.p_nav_m);
   }
@@ -122,8 +136,9 @@ class Switch : public ::testing::Test {
     // Bookkeeping.
     EXPECT_EQ(after.frame_id, before.frame_id + 1);
     EXPECT_EQ(after.counters.switches, before.counters.switches + 1);
-    EXPECT_EQ(after.slots.size(), before.slots.size() - 1);  // the reference left the state
-    EXPECT_EQ(f_->prf_slot(1).has_value(), !into_prf);
+    const std::vector<int> order = slots_after_switch(int(before.slots.size()), ref_slot, into_prf);
+    EXPECT_EQ(after.slots.size(), order.size());
+    EXPECT_TRUE(f_->prf_slot(1));  // the landmark of the new frame, or a PRF re-expressed
     EXPECT_EQ(f_->reference_landmark(), into_prf ? std::optional<std::uint32_t>(1) : std::nullopt);
     const auto e = f_->take_switch_event();
     EXPECT_TRUE(e);
@@ -147,11 +162,9 @@ class Switch : public ::testing::Test {
               1e-12);
     EXPECT_LT((after.g_nav - t.vector(before.g_nav)).norm(), 1e-12);
     EXPECT_EQ(after.x.accel_bias_mps2, before.x.accel_bias_mps2);
-    int out = 0;
-    for (int i = 0; i < int(before.slots.size()); ++i) {
-      if (i == ref_slot) continue;
-      const auto& a = after.slots[std::size_t(out++)];
-      const auto& b = before.slots[std::size_t(i)];
+    for (std::size_t out = 0; out < order.size(); ++out) {
+      const auto& a = after.slots[out];
+      const auto& b = before.slots[std::size_t(order[out])];
       EXPECT_EQ(a.seq, b.seq);
       EXPECT_EQ(a.kind, b.kind);
       EXPECT_LT((a.pose.p_nav_m - t.position(b.pose.p_nav_m)).norm(), 1e-12);
@@ -159,7 +172,7 @@ class Switch : public ::testing::Test {
     }
 
     // Covariance: exactly the documented linearization applied to P.
-    const Eigen::MatrixXd m = switch_matrix(before, ref_slot, t);
+    const Eigen::MatrixXd m = switch_matrix(before, ref_slot, order, t);
     const Eigen::MatrixXd expected = m * before.p * m.transpose();
     // Into the pose the reference is an exact copy of the body pose, so the
     // body pose after the switch is a difference of equal numbers: zero up
@@ -204,6 +217,49 @@ TEST_F(Switch, IntoPrfYawOnly) {
   EXPECT_LT((p_after - relative).norm(), 1e-9 * relative.norm());
   // It is not the absolute position variance (the PRF uncertainty dominates).
   EXPECT_GT((p_after - before_.p.topLeftCorner(3, 3)).norm(), 0.1 * relative.norm());
+  // The landmark stays, at the origin of its frame, yawed into it: position
+  // and yaw exact, its tilt as uncertain as before the switch.
+  const int lm = *f_->prf_slot(1);
+  const Slot<double>& slot = f_->slot(lm);
+  EXPECT_EQ(slot.pose.p_nav_m, Vec3::Zero());
+  EXPECT_LT(attitude_difference(slot.pose.q_nav, t.orientation(before_.slots[std::size_t(ref)].pose.q_nav)).norm(),
+            1e-12);
+  const int a = slot_index(lm) + kSlotAtt, a0 = slot_index(ref) + kSlotAtt;
+  const Mat3 att = after_.p.block(a, a, 3, 3), att0 = before_.p.block(a0, a0, 3, 3);
+  const int p = slot_index(lm) + kSlotPos;
+  EXPECT_LT(after_.p.block(p, p, 3, 3).norm(), 1e-15 * att0.norm());
+  EXPECT_LT(yaw_variance(slot.pose.q_nav, att), 1e-15 * att0.norm());
+  const Mat3 tilt_only = t.r_apply.transpose() * (Mat3::Identity() - t.j_att);
+  EXPECT_LT((att - tilt_only * att0 * tilt_only.transpose()).norm(), 1e-9 * att0.norm());
+  EXPECT_GT(att.trace(), 0.3 * att0.trace());
+}
+
+TEST_F(Switch, TheFramesLandmarkIsTheLastPrfDropped) {
+  start(make_options(1, true));
+  switch_and_check(true, SwitchRotation::kYawOnly);
+  const auto sight = [&](std::uint32_t landmark, const SlotPose<double>& pose) {
+    for (int i = 0; i < f_->slot_count(); ++i) {
+      const auto& z = f_->slot(i);
+      if (z.kind != SlotKind::kClone || z.line != kLine0) continue;
+      EXPECT_FALSE(f_->add_prf(sim_->prf_observation(landmark, pose, z.line, z.seq,
+                                                     pose_covariance(0.02, 0.01), true)));
+      f_->cycle();  // processes the sighting
+      f_->cycle();  // augments
+      return;
+    }
+    ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
+  };
+  sight(3, SlotPose<double>{Vec3(1.5, -2.0, 0.2), euler_q(-0.1, 0.2, 1.1)});
+  ASSERT_TRUE(f_->prf_slot(3));
+  ASSERT_GT(*f_->prf_slot(1), *f_->prf_slot(3));  // the frame's landmark is the older slot
+  const std::uint64_t dropped = f_->counters().prfs_dropped;
+  sight(2, SlotPose<double>{Vec3(-1.0, 2.0, 0.3), euler_q(0.1, 0.05, -0.4)});
+  EXPECT_EQ(f_->counters().prfs_dropped, dropped + 1);
+  EXPECT_TRUE(f_->prf_slot(2));
+  EXPECT_FALSE(f_->prf_slot(3));
+  EXPECT_TRUE(f_->prf_slot(1));
+  EXPECT_EQ(f_->reference_landmark(), std::optional<std::uint32_t>(1));
+  EXPECT_EQ(f_->rejections().total(), 0u);
 }
 
 TEST_F(Switch, IntoPrfFull) {
@@ -289,14 +345,18 @@ TEST_F(Switch, AnAugmentationThatWaitedGoesBeforeTheNextSwitch) {
   EXPECT_FALSE(f_->request_switch_to_prf(3, SwitchRotation::kYawOnly));
   f_->cycle();  // the augmentation that waited; this switch waits
   EXPECT_EQ(f_->counters().prfs_augmented, c0.prfs_augmented + 1);
-  EXPECT_EQ(f_->counters().prfs_dropped, c0.prfs_dropped);  // PRF 1 left with the first switch
+  // Both PRF slots were taken by 1 (the frame's landmark) and 3 (the switch
+  // target, never dropped): landmark 1 makes room, and the frame keeps no slot.
+  EXPECT_EQ(f_->counters().prfs_dropped, c0.prfs_dropped + 1);
+  EXPECT_FALSE(f_->prf_slot(1));
+  EXPECT_FALSE(f_->reference_landmark());
   EXPECT_EQ(f_->counters().switches, c0.switches + 1);
   EXPECT_TRUE(f_->prf_slot(2));
   EXPECT_TRUE(f_->prf_slot(3));
 
   f_->cycle();  // the switch that waited
   EXPECT_EQ(f_->counters().switches, c0.switches + 2);
-  EXPECT_FALSE(f_->prf_slot(3));
+  EXPECT_TRUE(f_->prf_slot(3));  // the new frame's landmark
   EXPECT_EQ(f_->reference_landmark(), std::optional<std::uint32_t>(3));
   EXPECT_EQ(f_->rejections().total(), 0u);
 }
