@@ -191,8 +191,14 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
   EXPECT_NE(report.find("\"part\": \"ADIS16470\""), std::string::npos);
   // A world tick that ran late (best effort on a shared host) leaves a data-ready
   // edge without a new sample: DATA_CNTR unchanged, rejected as stale. Nothing else.
+  // Beyond 5 % of the samples, each must be explained by a world period the host
+  // made it skip or overrun (a loaded CI machine).
   const double rejected = number_after(report, "samples_rejected");
-  EXPECT_LT(rejected, 0.05 * number_after(report, "samples_ok"));
+  const auto world_at = report.find("\"world\": {");
+  ASSERT_NE(world_at, std::string::npos);
+  const std::string world = report.substr(world_at);
+  const double world_late = number_after(world, "overruns") + number_after(world, "skipped_periods");
+  EXPECT_LT(rejected, 0.05 * number_after(report, "samples_ok") + world_late);
   EXPECT_EQ(number_after(report, "stale"), rejected) << report.substr(report.find("\"imu\""), 400);
   EXPECT_EQ(number_after(report, "checksum"), 0.0);
   EXPECT_EQ(number_after(report, "baro_updates"), 0.0) << "the ADIS16470 has no barometer";

@@ -1,9 +1,14 @@
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "tests/sim/cli_args.hpp"
 #include "tests/sim/commands.hpp"
+#include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/landmark_report.hpp"
 
 namespace navbox::sim {
@@ -28,11 +33,76 @@ void save_json(JsonWriter& json, const CliArgs& args) {
   }
 }
 
+/// Seeds base.seed .. base.seed + count - 1 on all cores: per seed the
+/// covariance bound (half maxima and the trend of the hourly maxima) and NEES.
+int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
+  std::vector<LandmarkConfig> configs(static_cast<std::size_t>(count), base);
+  std::vector<LandmarkResult> results(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    configs[std::size_t(i)].seed = base.seed + std::uint64_t(i);
+    configs[std::size_t(i)].progress_every_s = 0;
+  }
+  std::atomic<int> next{0}, done{0};
+  const unsigned workers = std::min<unsigned>(unsigned(count), std::max(1u, std::thread::hardware_concurrency()));
+  std::fprintf(stderr, "flying %d seeds of %.1f h, %u at a time...\n", count, base.hours, workers);
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w) {
+    pool.emplace_back([&] {
+      for (int i = next++; i < count; i = next++) {
+        results[std::size_t(i)] = run_landmark_flight(configs[std::size_t(i)], FilterVariant::kUdDouble);
+        std::fprintf(stderr, "  seed %llu done (%d / %d), %.0f s wall\n",
+                     static_cast<unsigned long long>(configs[std::size_t(i)].seed), ++done, count,
+                     results[std::size_t(i)].wall_s);
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+
+  std::printf("%5s %9s %8s %8s %8s %14s %14s %9s %20s\n", "seed", "switches", "NEES p", "NEES v", "NEES att",
+              "max3s 1st [m]", "max3s 2nd [m]", "2nd/1st", "hourly trend [um/h]");
+  int held = 0;
+  double worst_excess = -1e300;
+  JsonWriter json;
+  json.begin_object().value("scenario", "lr24h").value("sim_hours", base.hours).begin_array("seeds");
+  for (int i = 0; i < count; ++i) {
+    const LandmarkResult& r = results[std::size_t(i)];
+    std::vector<double> hourly;
+    for (const HalfMaxima& m : r.hourly) hourly.push_back(m.position_3sigma_m);
+    const Trend trend = hourly_trend(hourly, int(std::floor(r.sim_hours + 1e-9)));
+    const double first = r.halves[0].position_3sigma_m, second = r.halves[1].position_3sigma_m;
+    const double excess = first > 0.0 ? second / first - 1.0 : 0.0;
+    held += second <= first;
+    worst_excess = std::max(worst_excess, excess);
+    std::printf("%5llu %9llu %8.3f %8.3f %8.3f %14.7f %14.7f %+8.3f%% %10.2f +- %5.2f\n",
+                static_cast<unsigned long long>(configs[std::size_t(i)].seed),
+                static_cast<unsigned long long>(r.counters.switches), r.stats.position.nees_mean(),
+                r.stats.velocity.nees_mean(), r.stats.attitude.nees_mean(), first, second, 100.0 * excess,
+                1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
+    write_landmark_json(json, configs[std::size_t(i)], r);
+  }
+  json.end_array()
+      .value("second_half_not_above_first", held)
+      .value("largest_second_half_excess", worst_excess)
+      .end_object();
+  std::printf("second-half max 3 sigma not above the first half's in %d of %d seeds (largest excess %+.3f %%)\n",
+              held, count, 100.0 * worst_excess);
+  save_json(json, args);
+  return 0;
+}
+
 }  // namespace
 
 int command_lr24h(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "json", "plot"}, {"no-gravity", "no-fej"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "json", "plot"}, {"no-gravity", "no-fej"});
   LandmarkConfig c = parse_landmark(args);
+  if (args.has("seeds")) {
+    const double seeds = args.number("seeds", 1);
+    if (!(seeds >= 1 && seeds <= 1000 && seeds == std::floor(seeds))) {
+      throw std::invalid_argument("--seeds must be a whole number in [1, 1000]");
+    }
+    if (args.has("plot")) throw std::invalid_argument("--plot draws one run: drop --seeds, or pick one --seed");
+    return run_seeds(c, int(seeds), args);
+  }
   c.record = args.has("plot");
   std::fprintf(stderr, "flying %.1f h among four landmarks with reference switching...\n", c.hours);
   const LandmarkResult r = run_landmark_flight(c, FilterVariant::kUdDouble);

@@ -1,10 +1,13 @@
 #include "tests/sim/landmark_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "plot/plot.hpp"
 #include "tests/sim/flight_report.hpp"
+#include "tests/sim/hourly_trend.hpp"
 
 namespace navbox::sim {
 
@@ -37,6 +40,12 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
     yaw.push_back(m.yaw_3sigma_rad);
   }
   json.begin_object("per_hour").array("position_m", position).array("yaw_rad", yaw).end_object();
+  const Trend trend = hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+  json.begin_object("per_hour_trend_position")
+      .value("slope_m_per_h", trend.slope_per_h)
+      .value("sigma_m_per_h", trend.sigma_per_h)
+      .value("hours", trend.samples)
+      .end_object();
   json.end_object();
   json.begin_object("rmse")
       .value("position_m", r.stats.position.rmse_norm())
@@ -67,11 +76,18 @@ void print_landmark_summary(const LandmarkResult& r) {
               r.halves[1].yaw_3sigma_rad);
   if (r.hourly.size() > 1) {
     double lo = 1e300, hi = 0.0;
+    std::vector<double> position;
     for (const HalfMaxima& m : r.hourly) {
       lo = std::min(lo, m.position_3sigma_m);
       hi = std::max(hi, m.position_3sigma_m);
+      position.push_back(m.position_3sigma_m);
     }
-    std::printf("  max 3 sigma per hour: position %.4f .. %.4f m over %zu hours\n", lo, hi, r.hourly.size());
+    std::printf("  max 3 sigma per hour: position %.4f .. %.4f m over %zu hours", lo, hi, r.hourly.size());
+    const Trend trend = hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+    if (trend.samples >= 3) {
+      std::printf(", trend %+.2f +- %.2f um/h (1 sigma)", 1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
+    }
+    std::printf("\n");
   }
   std::printf("  RMSE            position %.4f m  velocity %.4f m/s  attitude %.4f rad\n",
               r.stats.position.rmse_norm(), r.stats.velocity.rmse_norm(), r.stats.attitude.rmse_norm());

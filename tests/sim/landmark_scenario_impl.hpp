@@ -3,7 +3,9 @@
 // parallel.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -154,7 +156,8 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
     }
     result.stats.add(err);
     const double t_s = double(truth.t_ns) * 1e-9;
-    const auto hour = std::size_t(t_s / 3600.0);
+    // The sample at the very end belongs to the last hour, not to one of its own.
+    const auto hour = std::min(std::size_t(t_s / 3600.0), std::size_t(std::ceil(config.hours)) - 1);
     if (result.hourly.size() <= hour) result.hourly.resize(hour + 1);
     for (HalfMaxima* m : {&result.halves[t_s < 0.5 * total_s ? 0 : 1], &result.hourly[hour]}) {
       for (int i = 0; i < 3; ++i) {

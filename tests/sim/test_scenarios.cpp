@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/sim/flight_scenario.hpp"
+#include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/landmark_scenario.hpp"
 
 namespace navbox::sim {
@@ -34,6 +35,23 @@ TEST(FlightScenario, ThesisFlightMeetsTheVelocityBoundAndIsConsistent) {
   }
   EXPECT_GE(position_inside, 0.99);
   EXPECT_GE(velocity_inside, 0.99);
+}
+
+TEST(HourlyTrend, SlopeAndItsStandardError) {
+  // An exact line: its slope, no error; the partial last hour is left out.
+  const Trend line = hourly_trend({1.0, 1.5, 2.0, 2.5, 0.1}, 4);
+  EXPECT_EQ(line.samples, 4);
+  EXPECT_NEAR(line.slope_per_h, 0.5, 1e-12);
+  EXPECT_NEAR(line.sigma_per_h, 0.0, 1e-12);
+  // Alternating values around a constant: slope 0 within its error.
+  const Trend flat = hourly_trend({1.0, 1.1, 1.0, 1.1, 1.0, 1.1, 1.0, 1.1}, 8);
+  EXPECT_LT(std::abs(flat.slope_per_h), 2.0 * flat.sigma_per_h);
+  EXPECT_GT(flat.sigma_per_h, 0.0);
+  // y = 0, 0, 3 at x = 0.5, 1.5, 2.5: slope 1.5, residuals 0.5, -1, 0.5, sigma sqrt(1.5 / 1 / 2).
+  const Trend three = hourly_trend({0.0, 0.0, 3.0}, 3);
+  EXPECT_NEAR(three.slope_per_h, 1.5, 1e-12);
+  EXPECT_NEAR(three.sigma_per_h, std::sqrt(0.75), 1e-12);
+  EXPECT_EQ(hourly_trend({1.0, 2.0}, 2).slope_per_h, 0.0);  // too few hours
 }
 
 TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
