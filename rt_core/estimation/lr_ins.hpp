@@ -138,6 +138,9 @@ class LrIns {
   using Covariance = Cov;
   using Vector = Eigen::Matrix<S, Cov::kCapacity, 1>;
   using Result = std::optional<Rejection>;  ///< empty: accepted
+  // A UD factor needs kFactorCapacity for a switch into a PRF at full state to
+  // keep its cheap structure (a smaller one triangularizes every row); the
+  // dense reference of the tests needs only the state.
   static_assert(Cov::kCapacity >= kStateCapacity && Cov::kMaxNoise >= kNoiseCapacity);
 
   explicit LrIns(const LrInsOptions& options) : options_(options) {

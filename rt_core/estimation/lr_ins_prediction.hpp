@@ -17,12 +17,12 @@ bool LrIns<S, Cov>::is_switch_target(const Slot<double>& s) const {
 /// a clone. Rules (in this order): clones no source holds are marginalized
 /// (a pending augmentation holds its clone, also while it waits);
 /// an augmentation in this prediction with both PRF slots taken drops the
-/// older PRF (never the switch target); if clone capacity is still short, the oldest clones
-/// that are no source's keyframe are evicted; triggers beyond that are
-/// refused (kCloneCapacityFull). pose_clone: this prediction also takes the
-/// clone a switch into the current pose goes into next cycle; it gets a slot
-/// before any trigger, and is refused (with the switch) only if every clone
-/// is a keyframe.
+/// older PRF (never the switch target, the frame's landmark last); if clone
+/// capacity is still short, the oldest clones that are no source's keyframe
+/// are evicted; triggers beyond that are refused (kCloneCapacityFull).
+/// pose_clone: this prediction also takes the clone a switch into the current
+/// pose goes into next cycle; it gets a slot before any trigger, and is
+/// refused (with the switch) only if every clone is a keyframe.
 template <typename S, typename Cov>
 void LrIns<S, Cov>::plan_slots(int triggers_due, bool augmenting, bool& pose_clone,
                                std::array<bool, kMaxSlots>& keep, int& accepted_triggers) {

@@ -25,7 +25,7 @@ if(NOT worst GREATER 0)
 endif()
 foreach(step strapdown prediction_full clone_in_prediction marginalize delta_pose_update
              prf_augmentation reference_switch reference_switch_pose worst_cycle
-             worst_cycle_augmentation)
+             worst_cycle_augmentation worst_cycle_prf_switch)
   string(JSON max ERROR_VARIABLE e1 GET "${doc}" steps ${step} max_us)
   string(JSON p99 ERROR_VARIABLE e2 GET "${doc}" steps ${step} p99_us)
   string(JSON itype ERROR_VARIABLE e3 TYPE "${doc}" steps ${step} instructions)

@@ -48,7 +48,7 @@ TEST(WcetRig, FullCapacityInBothWorstCaseOrders) {
 void run_all_steps(int imu_per_cycle) {
   const WcetRig<double> rig(imu_per_cycle);
   auto steps = make_steps(rig);
-  ASSERT_EQ(steps.size(), 10u);
+  ASSERT_EQ(steps.size(), 11u);
   for (auto& s : steps) {
     for (int k = 0; k < 3; ++k) {  // a step must be repeatable from its saved state
       s->restore();

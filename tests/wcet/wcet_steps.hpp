@@ -384,6 +384,21 @@ std::vector<std::unique_ptr<Step>> make_steps(const WcetRig<S, Cov>& rig) {
   {
     State st = prfs_at_peak.copy();
     const std::uint64_t newest = Rig::newest_clone_seq(st);
+    rig.feed_imu(*st.filter, k - 1);
+    StepInputs in = worst_inputs(st, newest);
+    in.switch_to_prf = 1;
+    ExpectedEffect e = worst;
+    e.counters.switches = 1;
+    e.slots = estimation::kMaxSlots;
+    e.states = estimation::kStateCapacity;
+    add("worst_cycle_prf_switch",
+        "one cycle at 99 states: strapdown step + trigger (clone, eviction) + prediction + "
+        "full-rotation switch into a PRF (kept as the frame's landmark) + two 6-D delta-pose updates",
+        std::move(st), std::move(in), e);
+  }
+  {
+    State st = prfs_at_peak.copy();
+    const std::uint64_t newest = Rig::newest_clone_seq(st);
     Rig::require(st.filter->add_prf(rig.prf_observation(*st.filter, 3, newest)), "PRF sighting");
     rig.cycle(st, false);  // queues the augmentation
     rig.feed_imu(*st.filter, k - 1);
