@@ -31,10 +31,15 @@ void LrIns<S, Cov>::apply_correction() {
   }
 }
 
-/// p_b - p_a at the linearization point of the slots' attitude Jacobians.
+/// p_b - p_a at the linearization point of the slots' attitude Jacobians:
+/// the first estimates with FEJ, except against the frame's own landmark
+/// (Paper 4 §3.3: an absolute pose measurement), whose pose is known up to the
+/// tilt a yaw-only switch leaves: pose and yaw are observable, there is no null
+/// space to keep, so its Jacobians are taken at the current estimate.
 template <typename S, typename Cov>
 math::Vec3<double> LrIns<S, Cov>::linearization_baseline(const Slot<double>& a, const Slot<double>& b) const {
-  if (options_.first_estimate_jacobians) return b.p_first_nav_m - a.p_first_nav_m;
+  const bool frame_landmark = b.kind == SlotKind::kPrf && reference_landmark_ == b.landmark;
+  if (options_.first_estimate_jacobians && !frame_landmark) return b.p_first_nav_m - a.p_first_nav_m;
   return b.pose.p_nav_m - a.pose.p_nav_m;
 }
 
@@ -107,20 +112,14 @@ auto LrIns<S, Cov>::process_prf(const PrfObservation& m) -> Outcome {
   }
   const Slot<double>& sz = slots_[std::size_t(*cz)];
   const Slot<double>& sp = slots_[std::size_t(*prf)];
-  // The frame's own landmark (Paper 4 §3.3: an absolute pose measurement):
-  // its pose is known up to the tilt a yaw-only switch leaves, pose and yaw
-  // are observable, there is no null space to keep: the Jacobians are taken
-  // at the current estimate.
-  const bool reference = reference_landmark_ == m.landmark;
-  const math::Vec3<double> baseline = reference ? sp.pose.p_nav_m - sz.pose.p_nav_m : linearization_baseline(sz, sp);
-  const TwoSlotModel<double> model =
-      prf_pose_model<double>(sz.pose, sp.pose, extrinsics_, m.p_cam_prf, m.q_cam_prf, baseline);
+  const TwoSlotModel<double> model = prf_pose_model<double>(sz.pose, sp.pose, extrinsics_, m.p_cam_prf,
+                                                           m.q_cam_prf, linearization_baseline(sz, sp));
   clear_h(6);
   h_.template block<6, 6>(0, slot_index(*cz)) = model.h_first.template cast<S>();
   h_.template block<6, 6>(0, slot_index(*prf)) = model.h_second.template cast<S>();
   const auto res = update(6, model.residual.template cast<S>(), m.covariance.cast<S>(), options_.gate_chi2_6);
   if (res.status != math::UpdateStatus::kApplied) return Outcome::kRejected;
-  ++(reference ? counters_.reference_prf_updates : counters_.prf_updates);
+  ++(reference_landmark_ == m.landmark ? counters_.reference_prf_updates : counters_.prf_updates);
   return Outcome::kApplied;
 }
 

@@ -8,7 +8,6 @@
 
 #include "tests/sim/cli_args.hpp"
 #include "tests/sim/commands.hpp"
-#include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/landmark_report.hpp"
 
 namespace navbox::sim {
@@ -66,9 +65,7 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
   json.begin_object().value("scenario", "lr24h").value("sim_hours", base.hours).begin_array("seeds");
   for (int i = 0; i < count; ++i) {
     const LandmarkResult& r = results[std::size_t(i)];
-    std::vector<double> hourly;
-    for (const HalfMaxima& m : r.hourly) hourly.push_back(m.position_3sigma_m);
-    const Trend trend = hourly_trend(hourly, int(std::floor(r.sim_hours + 1e-9)));
+    const Trend trend = position_trend(r);
     const double first = r.halves[0].position_3sigma_m, second = r.halves[1].position_3sigma_m;
     const double excess = first > 0.0 ? second / first - 1.0 : 0.0;
     held += second <= first;

@@ -7,9 +7,14 @@
 
 #include "plot/plot.hpp"
 #include "tests/sim/flight_report.hpp"
-#include "tests/sim/hourly_trend.hpp"
 
 namespace navbox::sim {
+
+Trend position_trend(const LandmarkResult& r) {
+  std::vector<double> position;
+  for (const HalfMaxima& m : r.hourly) position.push_back(m.position_3sigma_m);
+  return hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+}
 
 void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r) {
   json.begin_object()
@@ -40,7 +45,7 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
     yaw.push_back(m.yaw_3sigma_rad);
   }
   json.begin_object("per_hour").array("position_m", position).array("yaw_rad", yaw).end_object();
-  const Trend trend = hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+  const Trend trend = position_trend(r);
   json.begin_object("per_hour_trend_position")
       .value("slope_m_per_h", trend.slope_per_h)
       .value("sigma_m_per_h", trend.sigma_per_h)
@@ -76,14 +81,12 @@ void print_landmark_summary(const LandmarkResult& r) {
               r.halves[1].yaw_3sigma_rad);
   if (r.hourly.size() > 1) {
     double lo = 1e300, hi = 0.0;
-    std::vector<double> position;
     for (const HalfMaxima& m : r.hourly) {
       lo = std::min(lo, m.position_3sigma_m);
       hi = std::max(hi, m.position_3sigma_m);
-      position.push_back(m.position_3sigma_m);
     }
     std::printf("  max 3 sigma per hour: position %.4f .. %.4f m over %zu hours", lo, hi, r.hourly.size());
-    const Trend trend = hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+    const Trend trend = position_trend(r);
     if (trend.samples >= 3) {
       std::printf(", trend %+.2f +- %.2f um/h (1 sigma)", 1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
     }

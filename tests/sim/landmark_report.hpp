@@ -3,11 +3,14 @@
 
 #include <string>
 
+#include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/json_writer.hpp"
 #include "tests/sim/landmark_scenario.hpp"
 
 namespace navbox::sim {
 
+/// The trend of the per-hour position 3-sigma maxima over the complete hours.
+Trend position_trend(const LandmarkResult& r);
 void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r);
 void print_landmark_summary(const LandmarkResult& r);
 void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r);

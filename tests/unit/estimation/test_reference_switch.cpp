@@ -104,6 +104,20 @@ class Switch : public ::testing::Test {
     }
   }
 
+  /// A first sighting of `landmark` from the newest clone of the camera line,
+  /// processed in this cycle; the next prediction augments it.
+  void sight(std::uint32_t landmark, const SlotPose<double>& pose) {
+    for (int i = 0; i < f_->slot_count(); ++i) {
+      const auto& z = f_->slot(i);
+      if (z.kind != SlotKind::kClone || z.line != kLine0) continue;
+      EXPECT_FALSE(f_->add_prf(sim_->prf_observation(landmark, pose, z.line, z.seq,
+                                                     pose_covariance(0.02, 0.01), true)));
+      f_->cycle();
+      return;
+    }
+    ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
+  }
+
   /// Switches with no IMU data since the last cycle and checks the covariance
   /// against M P M^T and the direct states against the documented transform.
   /// Into the pose: the first cycle clones the body pose (the reference),
@@ -237,23 +251,13 @@ TEST_F(Switch, IntoPrfYawOnly) {
 TEST_F(Switch, TheFramesLandmarkIsTheLastPrfDropped) {
   start(make_options(1, true));
   switch_and_check(true, SwitchRotation::kYawOnly);
-  const auto sight = [&](std::uint32_t landmark, const SlotPose<double>& pose) {
-    for (int i = 0; i < f_->slot_count(); ++i) {
-      const auto& z = f_->slot(i);
-      if (z.kind != SlotKind::kClone || z.line != kLine0) continue;
-      EXPECT_FALSE(f_->add_prf(sim_->prf_observation(landmark, pose, z.line, z.seq,
-                                                     pose_covariance(0.02, 0.01), true)));
-      f_->cycle();  // processes the sighting
-      f_->cycle();  // augments
-      return;
-    }
-    ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
-  };
   sight(3, SlotPose<double>{Vec3(1.5, -2.0, 0.2), euler_q(-0.1, 0.2, 1.1)});
+  f_->cycle();  // augments
   ASSERT_TRUE(f_->prf_slot(3));
   ASSERT_GT(*f_->prf_slot(1), *f_->prf_slot(3));  // the frame's landmark is the older slot
   const std::uint64_t dropped = f_->counters().prfs_dropped;
   sight(2, SlotPose<double>{Vec3(-1.0, 2.0, 0.3), euler_q(0.1, 0.05, -0.4)});
+  f_->cycle();  // augments
   EXPECT_EQ(f_->counters().prfs_dropped, dropped + 1);
   EXPECT_TRUE(f_->prf_slot(2));
   EXPECT_FALSE(f_->prf_slot(3));
@@ -318,19 +322,6 @@ TEST_F(Switch, APrfAugmentationWaitsForTheCycleAfterASwitchAndLosesNothing) {
 
 TEST_F(Switch, AnAugmentationThatWaitedGoesBeforeTheNextSwitch) {
   start(make_options(1, true));
-  // A first sighting from the newest clone of the camera line; processed in
-  // the cycle it is fed, augmented in the next prediction.
-  const auto sight = [&](std::uint32_t landmark, const SlotPose<double>& pose) {
-    for (int i = 0; i < f_->slot_count(); ++i) {
-      const auto& z = f_->slot(i);
-      if (z.kind != SlotKind::kClone || z.line != kLine0) continue;
-      EXPECT_FALSE(f_->add_prf(sim_->prf_observation(landmark, pose, z.line, z.seq,
-                                                     pose_covariance(0.02, 0.01), true)));
-      f_->cycle();
-      return;
-    }
-    ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
-  };
   sight(3, SlotPose<double>{Vec3(1.5, -2.0, 0.2), euler_q(-0.1, 0.2, 1.1)});
   f_->cycle();
   ASSERT_TRUE(f_->prf_slot(3));  // PRFs 1 and 3: both slots taken

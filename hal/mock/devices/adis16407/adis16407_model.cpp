@@ -57,12 +57,6 @@ Adis16407Model::Adis16407Model(const Options& options)
 
 // --- faults, data ready, rates ---------------------------------------------
 
-void Adis16407Model::inject(Adis16407Fault f) { faults_ |= 1u << static_cast<unsigned>(f); }
-void Adis16407Model::clear(Adis16407Fault f) { faults_ &= ~(1u << static_cast<unsigned>(f)); }
-bool Adis16407Model::active(Adis16407Fault f) const {
-  return (faults_ & (1u << static_cast<unsigned>(f))) != 0;
-}
-
 void Adis16407Model::set_data_ready_callback(DataReadyCallback callback, void* context) {
   data_ready_callback_ = callback;
   data_ready_context_ = context;
@@ -99,9 +93,9 @@ double Adis16407Model::gyro_dps_per_lsb() const {
 
 void Adis16407Model::set_measurement(std::int64_t t_ns, const Eigen::Vector3d& omega_body_radps,
                                      const Eigen::Vector3d& f_body_mps2, double temperature_c) {
-  if (fault(Adis16407Fault::kStaleData)) return;  // the chip stopped sampling
+  if (active(Adis16407Fault::kStaleData)) return;  // the chip stopped sampling
   ++counters_.samples;
-  if (!fault(Adis16407Fault::kStuckAtValue)) {
+  if (!active(Adis16407Fault::kStuckAtValue)) {
     const double gyro_lsb = gyro_dps_per_lsb();
     const double gyro_rated_dps = gyro_lsb * 6000.0;  // ±300 °/s = 6000 LSB (datasheet Table 11)
     bool overrange = false;
@@ -146,11 +140,11 @@ std::uint16_t Adis16407Model::diag_stat() const {
   std::uint16_t d = diag_latched_;
   if (supply_v_ < kSupplyMinV) d |= bit(reg::kDiagSupplyLow);
   if (supply_v_ > kSupplyMaxV) d |= bit(reg::kDiagSupplyHigh);
-  if (fault(Adis16407Fault::kSelfTestFailure)) {
+  if (active(Adis16407Fault::kSelfTestFailure)) {
     d |= bit(reg::kDiagSelfTest) | bit(reg::kDiagXGyroFail);
   }
-  if (fault(Adis16407Fault::kOverrange)) d |= bit(reg::kDiagOverrange);
-  if (fault(Adis16407Fault::kSpiErrorFlag)) d |= bit(reg::kDiagSpiFail);
+  if (active(Adis16407Fault::kOverrange)) d |= bit(reg::kDiagOverrange);
+  if (active(Adis16407Fault::kSpiErrorFlag)) d |= bit(reg::kDiagSpiFail);
   return d;
 }
 
@@ -180,7 +174,7 @@ std::uint16_t Adis16407Model::peek(std::uint8_t address) const {
   if (address >= reg::kSupplyOut && address <= reg::kAuxAdc) return output_word(address / 2 - 1);
   if (address == reg::kDiagStat) return diag_stat();
   if (address == reg::kProdId) {
-    return fault(Adis16407Fault::kWrongProductId) ? options_.other_product_id
+    return active(Adis16407Fault::kWrongProductId) ? options_.other_product_id
                                                   : reg::kProductId16407;
   }
   if (address == reg::kGlobCmd) return 0;
@@ -255,7 +249,7 @@ void Adis16407Model::finish_self_test_if_due() {
 void Adis16407Model::finish_self_test() {
   self_test_running_ = false;
   regs_[reg::kMscCtrl / 2] &= static_cast<std::uint16_t>(~reg::kMscInternalSelfTest);
-  if (fault(Adis16407Fault::kSelfTestFailure)) {
+  if (active(Adis16407Fault::kSelfTestFailure)) {
     diag_latched_ |= bit(reg::kDiagSelfTest) | bit(reg::kDiagXGyroFail);
   }
 }
@@ -290,9 +284,9 @@ std::uint32_t Adis16407Model::sclk_limit_hz() const {
 }
 
 MisoDrive Adis16407Model::miso_drive() const {
-  if (fault(Adis16407Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
-  if (fault(Adis16407Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
-  if (fault(Adis16407Fault::kMisoGarbage)) return MisoDrive::kGarbage;
+  if (active(Adis16407Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
+  if (active(Adis16407Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
+  if (active(Adis16407Fault::kMisoGarbage)) return MisoDrive::kGarbage;
   return MisoDrive::kChip;
 }
 

@@ -32,6 +32,7 @@
 #include "hal/interfaces/spi_device.hpp"
 #include "hal/mock/devices/adis16407/adis16407_fault.hpp"
 #include "hal/mock/devices/adis_spi/adis_spi_port.hpp"
+#include "hal/mock/devices/adis_spi/fault_set.hpp"
 #include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 
 namespace navbox::sim {
@@ -83,10 +84,10 @@ class Adis16407Model final : public SimulatedImuChip, private AdisFrameChip {
   /// Supply voltage seen by the chip (SUPPLY_OUT and the DIAG_STAT supply bits).
   void set_supply_v(double v) { supply_v_ = v; }
 
-  void inject(Adis16407Fault fault);
-  void clear(Adis16407Fault fault);
-  void clear_faults() { faults_ = 0; }
-  [[nodiscard]] bool active(Adis16407Fault fault) const;
+  void inject(Adis16407Fault fault) { faults_.inject(fault); }
+  void clear(Adis16407Fault fault) { faults_.clear(fault); }
+  void clear_faults() { faults_.clear_all(); }
+  [[nodiscard]] bool active(Adis16407Fault fault) const { return faults_.active(fault); }
 
   [[nodiscard]] std::uint64_t data_ready_count() const { return data_ready_count_; }
   void set_data_ready_callback(DataReadyCallback callback, void* context);
@@ -128,7 +129,6 @@ class Adis16407Model final : public SimulatedImuChip, private AdisFrameChip {
   [[nodiscard]] bool restarting() const override { return false; }
   [[nodiscard]] MisoDrive miso_drive() const override;
   void framing_error() override;
-  [[nodiscard]] bool fault(Adis16407Fault f) const { return active(f); }
 
   Options options_;
 
@@ -136,7 +136,7 @@ class Adis16407Model final : public SimulatedImuChip, private AdisFrameChip {
   std::array<std::int32_t, 14> out_raw_{};  // output fields, no flags
   std::array<bool, 14> new_data_{};
   std::uint16_t diag_latched_ = 0;
-  std::uint32_t faults_ = 0;
+  FaultSet<Adis16407Fault> faults_;
 
   // SPI pipeline state (survives chip select, as on the chip).
   std::uint16_t pending_response_ = 0;

@@ -50,12 +50,6 @@ Adis16470Model::Adis16470Model(const Options& options)
 
 // --- faults, data ready, rates ---------------------------------------------
 
-void Adis16470Model::inject(Adis16470Fault f) { faults_ |= 1u << static_cast<unsigned>(f); }
-void Adis16470Model::clear(Adis16470Fault f) { faults_ &= ~(1u << static_cast<unsigned>(f)); }
-bool Adis16470Model::active(Adis16470Fault f) const {
-  return (faults_ & (1u << static_cast<unsigned>(f))) != 0;
-}
-
 void Adis16470Model::set_data_ready_callback(DataReadyCallback callback, void* context) {
   data_ready_callback_ = callback;
   data_ready_context_ = context;
@@ -84,10 +78,10 @@ std::int64_t Adis16470Model::bias32(std::uint8_t low_address) const {
 void Adis16470Model::set_measurement(std::int64_t t_ns, const Eigen::Vector3d& omega_body_radps,
                                      const Eigen::Vector3d& f_body_mps2, double temperature_c) {
   finish_timed_operations();
-  if (fault(Adis16470Fault::kStaleData) || resetting()) return;  // not sampling
+  if (active(Adis16470Fault::kStaleData) || resetting()) return;  // not sampling
   ++counters_.samples;
   ++data_cntr_;
-  if (!fault(Adis16470Fault::kStuckAtValue)) {
+  if (!active(Adis16470Fault::kStuckAtValue)) {
     // OUT:LOW spans exactly the 32-bit range: saturating there saturates OUT
     // at its 16-bit rails (the model measures up to them, beyond the rated range).
     const auto clamp32 = [](std::int64_t v) {
@@ -116,10 +110,10 @@ void Adis16470Model::set_measurement(std::int64_t t_ns, const Eigen::Vector3d& o
 
 std::uint16_t Adis16470Model::diag_stat() const {
   std::uint16_t d = diag_latched_;
-  if (fault(Adis16470Fault::kSensorFailure)) d |= bit(reg::kDiagSensorFailure);
-  if (fault(Adis16470Fault::kDataPathOverrun)) d |= bit(reg::kDiagDataPathOverrun);
-  if (fault(Adis16470Fault::kClockError)) d |= bit(reg::kDiagClockError);
-  if (fault(Adis16470Fault::kSpiErrorFlag)) d |= bit(reg::kDiagSpiError);
+  if (active(Adis16470Fault::kSensorFailure)) d |= bit(reg::kDiagSensorFailure);
+  if (active(Adis16470Fault::kDataPathOverrun)) d |= bit(reg::kDiagDataPathOverrun);
+  if (active(Adis16470Fault::kClockError)) d |= bit(reg::kDiagClockError);
+  if (active(Adis16470Fault::kSpiErrorFlag)) d |= bit(reg::kDiagSpiError);
   return d;
 }
 
@@ -133,7 +127,7 @@ std::uint16_t Adis16470Model::peek(std::uint8_t address) const {
   if (address == reg::kTempOut) return static_cast<std::uint16_t>(temp_out_);
   if (address == reg::kDataCntr) return data_cntr_;
   if (address == reg::kProdId) {
-    return fault(Adis16470Fault::kWrongProductId) ? options_.other_product_id : reg::kProductId16470;
+    return active(Adis16470Fault::kWrongProductId) ? options_.other_product_id : reg::kProductId16470;
   }
   if (address == reg::kGlobCmd || address == reg::kTimeStamp ||
       (address >= reg::kXDeltangLow && address <= reg::kZDeltvelOut)) {
@@ -193,7 +187,7 @@ void Adis16470Model::finish_timed_operations() {
   const std::int64_t now = options_.clock ? options_.clock->now_ns() : INT64_MAX;
   if (self_test_running_ && now >= self_test_end_ns_) {
     self_test_running_ = false;
-    if (fault(Adis16470Fault::kSensorFailure)) diag_latched_ |= bit(reg::kDiagSensorFailure);
+    if (active(Adis16470Fault::kSensorFailure)) diag_latched_ |= bit(reg::kDiagSensorFailure);
   }
   if (reset_end_ns_ != 0 && now >= reset_end_ns_) reset_end_ns_ = 0;
 }
@@ -231,9 +225,9 @@ std::uint32_t Adis16470Model::stall_us() const { return reg::kStallUs; }
 std::uint32_t Adis16470Model::sclk_limit_hz() const { return in_burst_ ? reg::kSclkMaxBurstHz : reg::kSclkMaxHz; }
 
 MisoDrive Adis16470Model::miso_drive() const {
-  if (fault(Adis16470Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
-  if (fault(Adis16470Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
-  if (fault(Adis16470Fault::kMisoGarbage)) return MisoDrive::kGarbage;
+  if (active(Adis16470Fault::kAbsentAllOnes)) return MisoDrive::kAllOnes;
+  if (active(Adis16470Fault::kAbsentAllZeros)) return MisoDrive::kAllZeros;
+  if (active(Adis16470Fault::kMisoGarbage)) return MisoDrive::kGarbage;
   return MisoDrive::kChip;
 }
 
@@ -255,7 +249,7 @@ void Adis16470Model::start_burst() {
     sum = static_cast<std::uint16_t>(sum + (w >> 8) + (w & 0xFF));
   }
   burst_[kBurstChecksum] = sum;
-  if (fault(Adis16470Fault::kBitFlip)) burst_[kBurstAccel] ^= 0x0010;  // after the checksum: on the wire
+  if (active(Adis16470Fault::kBitFlip)) burst_[kBurstAccel] ^= 0x0010;  // after the checksum: on the wire
   in_burst_ = true;
   burst_index_ = 0;
 }

@@ -34,6 +34,7 @@
 #include "hal/interfaces/clock.hpp"
 #include "hal/mock/devices/adis16470/adis16470_fault.hpp"
 #include "hal/mock/devices/adis_spi/adis_spi_port.hpp"
+#include "hal/mock/devices/adis_spi/fault_set.hpp"
 #include "hal/mock/devices/imu_chip/simulated_imu_chip.hpp"
 
 namespace navbox::sim {
@@ -75,10 +76,10 @@ class Adis16470Model final : public SimulatedImuChip, private AdisFrameChip {
                        const Eigen::Vector3d& f_body_mps2, double temperature_c) override;
   void set_pressure_mbar(double) override {}  ///< the ADIS16470 has no barometer
 
-  void inject(Adis16470Fault fault);
-  void clear(Adis16470Fault fault);
-  void clear_faults() { faults_ = 0; }
-  [[nodiscard]] bool active(Adis16470Fault fault) const;
+  void inject(Adis16470Fault fault) { faults_.inject(fault); }
+  void clear(Adis16470Fault fault) { faults_.clear(fault); }
+  void clear_faults() { faults_.clear_all(); }
+  [[nodiscard]] bool active(Adis16470Fault fault) const { return faults_.active(fault); }
 
   [[nodiscard]] std::uint64_t data_ready_count() const { return data_ready_count_; }
   void set_data_ready_callback(DataReadyCallback callback, void* context);
@@ -95,7 +96,6 @@ class Adis16470Model final : public SimulatedImuChip, private AdisFrameChip {
 
  private:
   [[nodiscard]] std::uint16_t diag_stat() const;
-  [[nodiscard]] bool fault(Adis16470Fault f) const { return active(f); }
   std::uint16_t read_register(std::uint8_t address);
   void write_byte(std::uint8_t address, std::uint8_t value);
   void on_glob_cmd(std::uint8_t command);
@@ -123,7 +123,7 @@ class Adis16470Model final : public SimulatedImuChip, private AdisFrameChip {
   std::int16_t temp_out_ = 0;
   std::uint16_t data_cntr_ = 0;
   std::uint16_t diag_latched_ = 0;
-  std::uint32_t faults_ = 0;
+  FaultSet<Adis16470Fault> faults_;
 
   // SPI pipeline state (survives chip select, as on the chip).
   std::uint16_t pending_response_ = 0;
