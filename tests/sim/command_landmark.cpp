@@ -57,8 +57,8 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
   }
   for (auto& t : pool) t.join();
 
-  std::printf("%5s %9s %8s %8s %8s %14s %14s %9s %20s\n", "seed", "switches", "NEES p", "NEES v", "NEES att",
-              "max3s 1st [m]", "max3s 2nd [m]", "2nd/1st", "hourly trend [um/h]");
+  std::printf("%5s %9s %8s %8s %8s %14s %14s %9s %20s %11s %7s\n", "seed", "switches", "NEES p", "NEES v",
+              "NEES att", "max3s 1st [m]", "max3s 2nd [m]", "2nd/1st", "hourly trend [um/h]", "leg med 2/1", "KS p");
   int held = 0;
   double worst_excess = -1e300;
   JsonWriter json;
@@ -68,13 +68,15 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
     const Trend trend = position_trend(r);
     const double first = r.halves[0].position_3sigma_m, second = r.halves[1].position_3sigma_m;
     const double excess = first > 0.0 ? second / first - 1.0 : 0.0;
+    const double first_median = peak_spread(r.leg_peaks_m[0]).median_m;
+    const double median_shift = first_median > 0.0 ? peak_spread(r.leg_peaks_m[1]).median_m / first_median - 1.0 : 0.0;
     held += second <= first;
     worst_excess = std::max(worst_excess, excess);
-    std::printf("%5llu %9llu %8.3f %8.3f %8.3f %14.7f %14.7f %+8.3f%% %10.2f +- %5.2f\n",
+    std::printf("%5llu %9llu %8.3f %8.3f %8.3f %14.7f %14.7f %+8.3f%% %10.2f +- %5.2f %+10.3f%% %7.3f\n",
                 static_cast<unsigned long long>(configs[std::size_t(i)].seed),
                 static_cast<unsigned long long>(r.counters.switches), r.stats.position.nees_mean(),
                 r.stats.velocity.nees_mean(), r.stats.attitude.nees_mean(), first, second, 100.0 * excess,
-                1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
+                1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h, 100.0 * median_shift, leg_peaks_ks(r).p);
     write_landmark_json(json, configs[std::size_t(i)], r);
   }
   json.end_array()

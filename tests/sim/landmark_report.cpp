@@ -16,6 +16,8 @@ Trend position_trend(const LandmarkResult& r) {
   return hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
 }
 
+KsTest leg_peaks_ks(const LandmarkResult& r) { return ks_two_sample(r.leg_peaks_m[0], r.leg_peaks_m[1]); }
+
 void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r) {
   json.begin_object()
       .value("scenario", "lr24h")
@@ -52,6 +54,18 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
       .value("hours", trend.samples)
       .end_object();
   json.end_object();
+  json.begin_object("leg_peaks_3sigma_position");
+  for (int h = 0; h < 2; ++h) {
+    const PeakSpread s = peak_spread(r.leg_peaks_m[std::size_t(h)]);
+    json.begin_object(names[h])
+        .value("legs", s.legs)
+        .value("median_m", s.median_m)
+        .value("sd_m", s.sd_m)
+        .value("max_m", s.max_m)
+        .end_object();
+  }
+  const KsTest ks = leg_peaks_ks(r);
+  json.value("ks_d", ks.d).value("ks_p", ks.p).end_object();
   json.begin_object("rmse")
       .value("position_m", r.stats.position.rmse_norm())
       .value("velocity_mps", r.stats.velocity.rmse_norm())
@@ -91,6 +105,13 @@ void print_landmark_summary(const LandmarkResult& r) {
       std::printf(", trend %+.2f +- %.2f um/h (1 sigma)", 1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
     }
     std::printf("\n");
+  }
+  const PeakSpread first = peak_spread(r.leg_peaks_m[0]), second = peak_spread(r.leg_peaks_m[1]);
+  if (first.legs > 0 && second.legs > 0) {
+    const KsTest ks = leg_peaks_ks(r);
+    std::printf("  leg peaks 3 sigma first half: %d legs, median %.5f m, sd %.5f m   second half: %d legs, "
+                "median %.5f m, sd %.5f m   same distribution? KS D %.4f, p %.3f\n",
+                first.legs, first.median_m, first.sd_m, second.legs, second.median_m, second.sd_m, ks.d, ks.p);
   }
   std::printf("  RMSE            position %.4f m  velocity %.4f m/s  attitude %.4f rad\n",
               r.stats.position.rmse_norm(), r.stats.velocity.rmse_norm(), r.stats.attitude.rmse_norm());

@@ -5,12 +5,15 @@
 
 #include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/json_writer.hpp"
+#include "tests/sim/leg_peaks.hpp"
 #include "tests/sim/landmark_scenario.hpp"
 
 namespace navbox::sim {
 
 /// The trend of the per-hour position 3-sigma maxima over the complete hours.
 Trend position_trend(const LandmarkResult& r);
+/// Whether the leg peaks of the two halves come from one distribution.
+KsTest leg_peaks_ks(const LandmarkResult& r);
 void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r);
 void print_landmark_summary(const LandmarkResult& r);
 void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r);

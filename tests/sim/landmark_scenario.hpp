@@ -46,6 +46,9 @@ struct LandmarkResult {
   estimation::RejectionCounters rejections;
   std::array<HalfMaxima, 2> halves{};
   std::vector<HalfMaxima> hourly;  ///< the same maxima per simulated hour
+  /// The position 3-sigma peak of each leg from one switch to the next, by the
+  /// half its switch falls in (the last, unfinished leg is left out).
+  std::array<std::vector<double>, 2> leg_peaks_m;
   std::uint64_t targets_reached = 0;
   std::uint64_t psd_violations = 0;  ///< cycles whose covariance was not a valid PSD matrix
   bool diverged = false;

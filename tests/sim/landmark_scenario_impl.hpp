@@ -100,6 +100,7 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
   std::int64_t next_record_ns = 0, next_progress_s = config.progress_every_s;
   std::uint64_t augmented_seen = 0;
   bool switch_done_for_visit = false;
+  double leg_peak_m = 0.0;  // position 3 sigma peak since the last switch
   CovarianceHealth health;
   SensorBatch batch;  // reused: filled each tick, fed inside the allocation scope
   while (world.time_s() < total_s) {
@@ -137,6 +138,8 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
     if (!cycle_now) continue;
     const bool in_zoom = config.record && truth_world.t_ns >= zoom_start_ns && truth_world.t_ns < zoom_end_ns;
     if (event) {
+      result.leg_peaks_m[world.time_s() < 0.5 * total_s ? 0 : 1].push_back(leg_peak_m);
+      leg_peak_m = 0.0;
       const Landmark& l = world.landmarks()[event->landmark];
       frame.switch_into(l.p_nav_prf_m, l.q_nav_prf, event->rotation);
       if (in_zoom) result.series.zoom_switch_t_s.push_back(double(truth_world.t_ns - zoom_start_ns) * 1e-9);
@@ -159,10 +162,10 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
     // The sample at the very end belongs to the last hour, not to one of its own.
     const auto hour = std::min(std::size_t(t_s / 3600.0), std::size_t(std::ceil(config.hours)) - 1);
     if (result.hourly.size() <= hour) result.hourly.resize(hour + 1);
+    const double position_3sigma_m = 3.0 * std::sqrt(err.cov_p.diagonal().maxCoeff());
+    leg_peak_m = std::max(leg_peak_m, position_3sigma_m);
     for (HalfMaxima* m : {&result.halves[t_s < 0.5 * total_s ? 0 : 1], &result.hourly[hour]}) {
-      for (int i = 0; i < 3; ++i) {
-        m->position_3sigma_m = std::max(m->position_3sigma_m, 3.0 * std::sqrt(err.cov_p(i, i)));
-      }
+      m->position_3sigma_m = std::max(m->position_3sigma_m, position_3sigma_m);
       m->yaw_3sigma_rad = std::max(m->yaw_3sigma_rad, 3.0 * std::sqrt(err.cov_att(2, 2)));
     }
     if (config.record && truth.t_ns >= next_record_ns) {

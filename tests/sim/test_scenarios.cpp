@@ -4,9 +4,13 @@
 // (Monte Carlo, 24 h) are navbox-sim commands.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "tests/sim/flight_scenario.hpp"
 #include "tests/sim/hourly_trend.hpp"
 #include "tests/sim/landmark_scenario.hpp"
+#include "tests/sim/leg_peaks.hpp"
 
 namespace navbox::sim {
 namespace {
@@ -54,6 +58,34 @@ TEST(HourlyTrend, SlopeAndItsStandardError) {
   EXPECT_EQ(hourly_trend({1.0, 2.0}, 2).slope_per_h, 0.0);  // too few hours
 }
 
+TEST(LegPeaks, SpreadAndTwoSampleKolmogorovSmirnov) {
+  const PeakSpread s = peak_spread({3.0, 1.0, 2.0, 4.0});
+  EXPECT_EQ(s.legs, 4);
+  EXPECT_DOUBLE_EQ(s.median_m, 2.5);
+  EXPECT_DOUBLE_EQ(s.max_m, 4.0);
+  EXPECT_NEAR(s.sd_m, std::sqrt(5.0 / 3.0), 1e-12);
+  // Disjoint samples: D = 1 and p = 2 (e^-2l^2 - e^-8l^2 + ...),
+  // l = sqrt(2) + 0.12 + 0.11 / sqrt(2).
+  const KsTest apart = ks_two_sample({1.0, 2.0, 3.0, 4.0}, {5.0, 6.0, 7.0, 8.0});
+  const double l = std::sqrt(2.0) + 0.12 + 0.11 / std::sqrt(2.0);
+  EXPECT_DOUBLE_EQ(apart.d, 1.0);
+  EXPECT_NEAR(apart.p, 2.0 * (std::exp(-2.0 * l * l) - std::exp(-8.0 * l * l)), 1e-9);
+  EXPECT_DOUBLE_EQ(ks_two_sample({1.0, 3.0, 5.0, 7.0}, {2.0, 4.0, 6.0, 8.0}).d, 0.25);
+  const KsTest same = ks_two_sample({1.0, 2.0, 2.0}, {2.0, 1.0, 2.0});  // ties step together
+  EXPECT_DOUBLE_EQ(same.d, 0.0);
+  EXPECT_DOUBLE_EQ(same.p, 1.0);
+  // Two evenly spread samples of one uniform distribution agree; a shift of
+  // a tenth of its width is found.
+  std::vector<double> a, b, shifted;
+  for (int i = 1; i <= 2000; ++i) {
+    a.push_back(std::fmod(i * 0.6180339887498949, 1.0));
+    b.push_back(std::fmod(i * 0.4142135623730950, 1.0));
+    shifted.push_back(b.back() + 0.1);
+  }
+  EXPECT_GT(ks_two_sample(a, b).p, 0.5);
+  EXPECT_LT(ks_two_sample(a, shifted).p, 1e-6);
+}
+
 TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
   LandmarkConfig c;
   c.hours = 0.5;
@@ -65,6 +97,9 @@ TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
   EXPECT_EQ(r.filter_allocations, 0u);   // clones, PRFs, switches: no heap after init
   EXPECT_LE(r.halves[1].position_3sigma_m, r.halves[0].position_3sigma_m * 1.05);
   EXPECT_LE(r.halves[1].yaw_3sigma_rad, r.halves[0].yaw_3sigma_rad * 1.05);
+  // Every leg between two switches peaks alike in both halves.
+  EXPECT_EQ(r.leg_peaks_m[0].size() + r.leg_peaks_m[1].size(), r.counters.switches);
+  EXPECT_GT(ks_two_sample(r.leg_peaks_m[0], r.leg_peaks_m[1]).p, 0.01);
   for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
                       r.stats.attitude.nees_mean()}) {
     EXPECT_GE(nees, 0.5);
