@@ -78,7 +78,7 @@ struct FilterStatus {
   estimation::RejectionCounters rejections{};
   Eigen::Vector3d sigma_p_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d sigma_v_mps = Eigen::Vector3d::Zero();
-  bool healthy = true;  ///< finite state and PSD covariance
+  bool healthy = true;  ///< finite state, PSD covariance, no failed prediction
 };
 
 /// The true state of the simulated world (pc-sim only), for the health line's

@@ -49,6 +49,12 @@ struct OdometrySensorOptions {
 
 struct LrInsOptions {
   ImuNoiseDensities imu;
+  /// Samples beyond these are refused (Rejection::kImuOutOfRange). The
+  /// defaults lie beyond the rated range of every supported IMU (ADIS16470:
+  /// ±2000 °/s = 34.9 rad/s, ±40 g = 392 m/s²), so only a corrupted sample,
+  /// one the driver's own range check let through, reaches them.
+  double imu_max_rate_radps = 100.0;
+  double imu_max_specific_force_mps2 = 1000.0;
   CameraExtrinsics camera;
   std::array<OdometrySensorOptions, kMaxOdometrySensors> odometry{};
   int odometry_sensors = 1;
@@ -198,6 +204,11 @@ class LrIns {
   [[nodiscard]] const math::Vec3<double>& gravity_nav() const { return g_nav_; }
   [[nodiscard]] std::int64_t time_ns() const { return t_imu_ns_; }
   [[nodiscard]] std::size_t queued_measurements() const { return queue_.size(); }
+  /// A generalized prediction failed (Rejection::kNumericalFailure): the
+  /// direct state moved on over that interval while the covariance did not, so
+  /// the filter no longer describes its own uncertainty. Held until the next
+  /// initialize(); the fusion monitor reads it as the filter's health flag.
+  [[nodiscard]] bool prediction_failed() const { return prediction_failed_; }
 
  private:
   struct ImuStep {
@@ -264,6 +275,7 @@ class LrIns {
   Outcome process_prf(const PrfObservation& m);
   Outcome process_baro(const BaroSample& m);
   void gravity_update();
+  void fail_prediction();
   math::UpdateResult update(int rows, const Vec6<S>& residual, const Mat6<S>& r, double gate);
   void apply_correction();
   [[nodiscard]] math::Vec3<double> linearization_baseline(const Slot<double>& a, const Slot<double>& b) const;
@@ -276,6 +288,7 @@ class LrIns {
   Extrinsics<double> extrinsics_;
   MainMatrix<S> gqg_;
   bool initialized_ = false;
+  bool prediction_failed_ = false;
 
   DirectState<double> x_;
   math::Vec3<double> g_nav_ = math::Vec3<double>(S(0), S(0), S(-9.81));

@@ -41,6 +41,7 @@ bool LrIns<S, Cov>::initialize(const DirectState<double>& x0, std::int64_t t_ns,
   dp_since_prediction_m_.setZero();
   dv_since_prediction_mps_.setZero();
   initialized_ = true;
+  prediction_failed_ = false;
   return true;
 }
 
@@ -49,6 +50,10 @@ auto LrIns<S, Cov>::add_imu(const ImuSample& sample) -> Result {
   if (!initialized_) return reject(Rejection::kNotInitialized);
   if (!sample.omega_body_radps.allFinite() || !sample.f_body_mps2.allFinite()) {
     return reject(Rejection::kNonFiniteImu);
+  }
+  if (!(sample.omega_body_radps.cwiseAbs().maxCoeff() <= options_.imu_max_rate_radps) ||
+      !(sample.f_body_mps2.cwiseAbs().maxCoeff() <= options_.imu_max_specific_force_mps2)) {
+    return reject(Rejection::kImuOutOfRange);
   }
   if (sample.t_ns <= t_imu_ns_) return reject(Rejection::kTimeBackwards);
   ImuStep step{t_imu_ns_, sample.t_ns, x_,

@@ -157,6 +157,15 @@ void LrIns<S, Cov>::linearize_at_prior(typename Cov::Prediction& pr, int taps,
   }
 }
 
+/// The interval's IMU steps and triggers are spent, the covariance is not
+/// propagated over them, a pending switch is dropped: counted and latched.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::fail_prediction() {
+  rejections_.add(Rejection::kNumericalFailure);
+  prediction_failed_ = true;
+  switch_.reset();
+}
+
 template <typename S, typename Cov>
 void LrIns<S, Cov>::cycle() {
   if (!initialized_) return;
@@ -196,7 +205,7 @@ void LrIns<S, Cov>::cycle() {
   auto jn = joint_noise_.topLeftCorner(joint, joint);
   jn = (S(0.5) * (jn + jn.transpose())).eval();
   if (!math::ud_factorize(jn, joint, joint_u_, joint_d_)) {
-    rejections_.add(Rejection::kNumericalFailure);
+    fail_prediction();
     return;
   }
   for (int i = 0; i < kMainSize; ++i) {
@@ -299,8 +308,7 @@ void LrIns<S, Cov>::cycle() {
     }
   }
   if (!cov_.predict()) {
-    rejections_.add(Rejection::kNumericalFailure);
-    switch_.reset();
+    fail_prediction();
     return;
   }
   ++counters_.predictions;

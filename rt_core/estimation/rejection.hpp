@@ -9,6 +9,7 @@ namespace navbox::estimation {
 
 enum class Rejection : std::uint8_t {
   kNonFiniteImu,
+  kImuOutOfRange,          ///< beyond what any supported IMU can report: a corrupted sample
   kNonFiniteMeasurement,
   kCovarianceNotSpd,       ///< measurement covariance not symmetric positive definite
   kUnknownTrigger,         ///< trigger id never seen on that line
@@ -30,7 +31,7 @@ enum class Rejection : std::uint8_t {
 
 inline constexpr const char* rejection_name(Rejection r) {
   constexpr std::array<const char*, std::size_t(Rejection::kCount)> names = {
-      "non_finite_imu",         "non_finite_measurement", "covariance_not_spd",
+      "non_finite_imu",         "imu_out_of_range",       "non_finite_measurement", "covariance_not_spd",
       "unknown_trigger",        "expired_trigger",        "duplicate_trigger",
       "measurement_too_old",    "time_backwards",         "trigger_too_late",
       "clone_capacity_full",    "gate_outlier",           "queue_full",

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 
 #include "tests/unit/estimation/filter_fixture.hpp"
 
@@ -119,6 +120,42 @@ TEST_F(Rejections, NonFiniteImu) {
   s.omega_body_radps.setZero();
   s.f_body_mps2.x() = std::numeric_limits<double>::infinity();
   expect_refused_now([&](UdFilter& f) { return f.add_imu(s); }, Rejection::kNonFiniteImu);
+}
+
+TEST_F(Rejections, ImuOutOfRange) {
+  // Finite but beyond any IMU's rated range: a corrupted sample.
+  ImuSample s;
+  s.t_ns = f_->time_ns() + 5 * kMs;
+  s.f_body_mps2 = Vec3(0, 0, kGravity);
+  s.omega_body_radps = Vec3(0, 0, 1e30);
+  expect_refused_now([&](UdFilter& f) { return f.add_imu(s); }, Rejection::kImuOutOfRange);
+  s.omega_body_radps.setZero();
+  s.f_body_mps2.y() = -2e3;
+  expect_refused_now([&](UdFilter& f) { return f.add_imu(s); }, Rejection::kImuOutOfRange);
+}
+
+TEST(RejectionsPrediction, AFailedPredictionIsCountedAndLatchedUntilInitialize) {
+  // With the range check opened, an absurd specific force overflows the
+  // interval's transition: the prediction fails, and the filter says so until
+  // it is initialized again.
+  Sim sim{SimConfig{}};
+  LrInsOptions o = make_options(1, false);
+  o.imu_max_specific_force_mps2 = std::numeric_limits<double>::infinity();
+  auto f = make_filter<UdFilter>(o);
+  ASSERT_TRUE(f->initialize(sim.default_estimate(), sim.time_ns(), test_sigmas()));
+  for (int k = 0; k < 8; ++k) feed_tick(*f, sim.tick());
+  f->cycle();
+  ASSERT_FALSE(f->prediction_failed());
+  ImuSample s;
+  s.t_ns = f->time_ns() + 5 * kMs;
+  s.f_body_mps2 = Vec3(1e300, 1e300, 1e300);
+  s.omega_body_radps.setZero();
+  ASSERT_FALSE(f->add_imu(s));
+  f->cycle();
+  EXPECT_EQ(f->rejections()[Rejection::kNumericalFailure], 1u);
+  EXPECT_TRUE(f->prediction_failed());
+  ASSERT_TRUE(f->initialize(sim.default_estimate(), sim.time_ns(), test_sigmas()));
+  EXPECT_FALSE(f->prediction_failed());
 }
 
 TEST_F(Rejections, NonFiniteDeltaPose) {
