@@ -16,7 +16,22 @@
 
 namespace navbox::estimation {
 
+/// The rotation of a switch (Paper 4 §3.3):
+///  - kYawOnly: about gravity, so the new frame stays gravity-aligned (the
+///    thesis' choice for UAVs, the default everywhere).
+///  - kFull: into the target's whole orientation. Gravity in the new frame is
+///    then the old one rotated by the target's estimated attitude, and the
+///    filter has no state for its error: it takes it as exact, which makes the
+///    attitude overconfident (navbox-sim lr24h --rotation full: attitude NEES
+///    71 over 1 h, 0.99 if the sim hands the filter the true gravity). Use it
+///    only where gravity does not matter.
+///  - kIdentity: the old axes at the new origin; yaw is not re-referenced and
+///    its uncertainty grows without bound.
 enum class SwitchRotation : std::uint8_t { kFull, kYawOnly, kIdentity };
+
+inline constexpr const char* rotation_name(SwitchRotation r) {
+  return r == SwitchRotation::kFull ? "full" : r == SwitchRotation::kYawOnly ? "yaw" : "identity";
+}
 
 template <typename S>
 struct SwitchTransform {

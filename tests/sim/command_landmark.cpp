@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -20,6 +21,16 @@ LandmarkConfig parse_landmark(const CliArgs& args) {
   c.seed = static_cast<std::uint64_t>(args.number("seed", 1));
   c.gravity = !args.has("no-gravity");
   c.first_estimate_jacobians = !args.has("no-fej");
+  const std::string rotation = args.text("rotation", "yaw");
+  bool known = false;
+  for (auto r : {estimation::SwitchRotation::kYawOnly, estimation::SwitchRotation::kFull,
+                 estimation::SwitchRotation::kIdentity}) {
+    if (rotation == estimation::rotation_name(r)) {
+      c.rotation = r;
+      known = true;
+    }
+  }
+  if (!known) throw std::invalid_argument("--rotation must be yaw, full or identity, got '" + rotation + "'");
   if (!(c.hours > 0.0 && c.hours <= 240.0)) throw std::invalid_argument("--hours must be in (0, 240]");
   c.zoom_start_h = c.hours / 2.0;
   c.progress_every_s = c.hours >= 2.0 ? 3600 : 600;
@@ -92,7 +103,7 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
 }  // namespace
 
 int command_lr24h(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "json", "plot"}, {"no-gravity", "no-fej"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "rotation", "json", "plot"}, {"no-gravity", "no-fej"});
   LandmarkConfig c = parse_landmark(args);
   if (args.has("seeds")) {
     const double seeds = args.number("seeds", 1);
@@ -114,7 +125,7 @@ int command_lr24h(int argc, char** argv) {
 }
 
 int command_precision(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "json"}, {"no-gravity", "no-fej"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "rotation", "json"}, {"no-gravity", "no-fej"});
   const LandmarkConfig base = parse_landmark(args);
   const FilterVariant variants[4] = {FilterVariant::kUdFloat, FilterVariant::kUdDouble,
                                      FilterVariant::kNaiveFloat, FilterVariant::kNaiveDouble};

@@ -26,6 +26,7 @@ void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const L
       .value("wall_s", r.wall_s)
       .value("switches", r.counters.switches)
       .value("targets_reached", r.targets_reached)
+      .value("switch_rotation", estimation::rotation_name(config.rotation))
       .value("gravity_pseudo_measurement", config.gravity)
       .value("first_estimate_jacobians", config.first_estimate_jacobians);
   json.begin_object("nees")

@@ -22,11 +22,12 @@ usage:
   navbox-sim montecarlo [--runs N] [--quick] [--threads N] [--duration S] [--json FILE] [--plot FILE.png]
       Paper 3 Fig. 15: RMSE over f = 15..1 Hz and delay = dt..1/f-dt (dt = 5 ms),
       N runs per cell (default 20) on all cores. --quick: a small grid.
-  navbox-sim lr24h [--hours H] [--seed N] [--seeds K] [--no-fej] [--json FILE] [--plot FILE.png]
+  navbox-sim lr24h [--hours H] [--seed N] [--seeds K] [--rotation R] [--no-fej] [--json FILE] [--plot FILE.png]
       Paper 4 §4.1 / Table 1: landmark flight with reference switching, NEES and
       covariance bounds (default 24 h; the trend of the hourly 3 sigma maxima).
       --seeds K flies seeds N..N+K-1 on all cores and prints one row each.
-  navbox-sim precision [--hours H] [--seed N] [--no-fej] [--json FILE]
+      --rotation yaw|full|identity: the switch's rotation (Paper 4 §3.3; default yaw).
+  navbox-sim precision [--hours H] [--seed N] [--rotation R] [--no-fej] [--json FILE]
       The landmark flight four ways: LR-UD float/double, naive dense EKF float/double.
   navbox-sim fly [--mission NAME] [--seed N] [--seeds N] [--no-observer] [--json FILE] [--plot FILE.png]
       Flight-control issue: a mission flown closed loop on the LR-INS estimate (simulated
