@@ -94,8 +94,9 @@ void FilterTask::publish(std::int64_t now_ns) {
   status.rejections_total = status.rejections.total();
   status.sigma_p_m = s.position_variance_m2.cwiseMax(0.0).cwiseSqrt();
   status.sigma_v_mps = s.velocity_variance_m2ps2.cwiseMax(0.0).cwiseSqrt();
-  status.healthy = !filter_.prediction_failed() && snapshot.x.p_nav_body_m.allFinite() && s.position_variance_m2.allFinite() &&
-                   s.velocity_variance_m2ps2.allFinite() && (s.position_variance_m2.array() >= 0.0).all();
+  status.healthy = !filter_.prediction_failed() && snapshot.x.p_nav_body_m.allFinite() &&
+                   s.position_variance_m2.allFinite() && s.velocity_variance_m2ps2.allFinite() &&
+                   (s.position_variance_m2.array() >= 0.0).all();
   channels_.filter_status.write(status);
 }
 

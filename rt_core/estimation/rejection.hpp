@@ -31,8 +31,8 @@ enum class Rejection : std::uint8_t {
 
 inline constexpr const char* rejection_name(Rejection r) {
   constexpr std::array<const char*, std::size_t(Rejection::kCount)> names = {
-      "non_finite_imu",         "imu_out_of_range",       "non_finite_measurement", "covariance_not_spd",
-      "unknown_trigger",        "expired_trigger",        "duplicate_trigger",
+      "non_finite_imu",         "imu_out_of_range",       "non_finite_measurement",
+      "covariance_not_spd",     "unknown_trigger",        "expired_trigger",        "duplicate_trigger",
       "measurement_too_old",    "time_backwards",         "trigger_too_late",
       "clone_capacity_full",    "gate_outlier",           "queue_full",
       "unknown_sensor",         "unknown_prf",            "baro_frame_unreferenced",

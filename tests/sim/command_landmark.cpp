@@ -30,7 +30,9 @@ LandmarkConfig parse_landmark(const CliArgs& args) {
       known = true;
     }
   }
-  if (!known) throw std::invalid_argument("--rotation must be yaw, full or identity, got '" + rotation + "'");
+  if (!known) {
+    throw std::invalid_argument("--rotation must be yaw, full or identity, got '" + rotation + "'");
+  }
   if (!(c.hours > 0.0 && c.hours <= 240.0)) throw std::invalid_argument("--hours must be in (0, 240]");
   c.zoom_start_h = c.hours / 2.0;
   c.progress_every_s = c.hours >= 2.0 ? 3600 : 600;
@@ -80,7 +82,8 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
     const double first = r.halves[0].position_3sigma_m, second = r.halves[1].position_3sigma_m;
     const double excess = first > 0.0 ? second / first - 1.0 : 0.0;
     const double first_median = peak_spread(r.leg_peaks_m[0]).median_m;
-    const double median_shift = first_median > 0.0 ? peak_spread(r.leg_peaks_m[1]).median_m / first_median - 1.0 : 0.0;
+    const double median_shift =
+        first_median > 0.0 ? peak_spread(r.leg_peaks_m[1]).median_m / first_median - 1.0 : 0.0;
     held += second <= first;
     worst_excess = std::max(worst_excess, excess);
     std::printf("%5llu %9llu %8.3f %8.3f %8.3f %14.7f %14.7f %+8.3f%% %10.2f +- %5.2f %+10.3f%% %7.3f\n",
@@ -103,7 +106,8 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
 }  // namespace
 
 int command_lr24h(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "rotation", "json", "plot"}, {"no-gravity", "no-fej"});
+  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "rotation", "json", "plot"},
+                     {"no-gravity", "no-fej"});
   LandmarkConfig c = parse_landmark(args);
   if (args.has("seeds")) {
     const double seeds = args.number("seeds", 1);
