@@ -47,3 +47,10 @@ add_test(NAME navbox-sim.rejects-unknown-option COMMAND navbox-sim flight --bogu
 set_tests_properties(navbox-sim.rejects-unknown-option PROPERTIES WILL_FAIL TRUE)
 add_test(NAME navbox-sim.rejects-bad-number COMMAND navbox-sim flight --f abc)
 set_tests_properties(navbox-sim.rejects-bad-number PROPERTIES WILL_FAIL TRUE)
+add_test(NAME navbox-sim.rejects-unknown-rotation COMMAND navbox-sim lr24h --hours 0.01 --rotation sideways)
+set_tests_properties(navbox-sim.rejects-unknown-rotation PROPERTIES WILL_FAIL TRUE)
+# A short landmark flight per switch rotation, with its JSON.
+foreach(rotation yaw full identity)
+  add_test(NAME navbox-sim.lr24h-rotation-${rotation}
+           COMMAND navbox-sim lr24h --hours 0.02 --rotation ${rotation} --json lr24h-${rotation}.json)
+endforeach()
