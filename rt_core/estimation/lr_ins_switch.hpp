@@ -2,8 +2,8 @@
 // (Paper 4 eqs. 19-20). The staged prediction (propagation, clones,
 // augmentation, marginalization) is multiplied from the left by the sparse
 // switch Jacobian. A PRF target stays a slot: the landmark in the new frame,
-// at the origin with the attitude error the frame leaves it (its tilt after a
-// yaw-only switch, none after a full one), so its observations keep their
+// at the origin with the attitude error the frame leaves it (its tilt error:
+// the new frame follows its yaw only, see reference_switch.hpp), so its observations keep their
 // correlations with the rest (Paper 4 §3.3: an absolute pose measurement).
 // The clone a switch into the current pose goes into has no row: it is
 // marginalized in the same triangularization. Included by lr_ins.hpp only.

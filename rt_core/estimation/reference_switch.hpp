@@ -1,13 +1,18 @@
 // Reference switching (Paper 4 §3.3, eqs. 19-20): every navigation-frame
 // quantity is re-expressed in a new frame N' with origin p_ref and axes
-// R_apply, where R_apply is the full reference orientation, only its rotation
-// about gravity (yaw), or the identity:
+// R_apply, where R_apply is the reference's estimated orientation, only its
+// rotation about gravity (yaw), or the identity:
 //   p' = R^T (p - p_ref),  v' = R^T v,  C' = R^T C,  g' = R^T g.
-// The error of R_apply is (I + [J dsigma_ref]x) R_apply with J = I (full),
-// J = e_z d(yaw)/d(dsigma) (yaw-only) or J = 0 (identity), which gives
+// The error of R_apply is (I + [J dsigma_ref]x) R_apply, which gives
 //   dp' = R^T (dp - dp_ref + [p - p_ref]x J dsigma_ref)
 //   dv' = R^T (dv + [v]x J dsigma_ref)
 //   dsigma' = R^T (dsigma - J dsigma_ref).
+// J = u d(yaw)/d(dsigma) for the full and the yaw-only rotation (u: up, the
+// axis against gravity in the current frame): the new frame follows the
+// reference's true yaw and keeps the tilt of R_apply as it is, exactly, so
+// gravity in the new frame is known exactly and the tilt error stays with the
+// reference (a kept landmark, the body pose). J = 0 for the identity. Eq. 20
+// with J = I would make the frame's gravity an unmodelled estimate.
 #pragma once
 
 #include <cstdint>
@@ -17,14 +22,10 @@
 namespace navbox::estimation {
 
 /// The rotation of a switch (Paper 4 §3.3):
-///  - kYawOnly: about gravity, so the new frame stays gravity-aligned (the
+///  - kYawOnly: about gravity, so the new frame is gravity-aligned (the
 ///    thesis' choice for UAVs, the default everywhere).
-///  - kFull: into the target's whole orientation. Gravity in the new frame is
-///    then the old one rotated by the target's estimated attitude, and the
-///    filter has no state for its error: it takes it as exact, which makes the
-///    attitude overconfident (navbox-sim lr24h --rotation full: attitude NEES
-///    71 over 1 h, 0.99 if the sim hands the filter the true gravity). Use it
-///    only where gravity does not matter.
+///  - kFull: into the target's whole estimated orientation: its true yaw and
+///    its estimated tilt, which is exact from then on (see J above).
 ///  - kIdentity: the old axes at the new origin; yaw is not re-referenced and
 ///    its uncertainty grows without bound.
 enum class SwitchRotation : std::uint8_t { kFull, kYawOnly, kIdentity };
@@ -50,30 +51,39 @@ struct SwitchTransform {
   }
 };
 
-/// The transform into a reference with pose (p_ref, q_ref) in the current frame.
+/// The transform into a reference with pose (p_ref, q_ref) in the current
+/// frame, whose axis against gravity is up_nav (unit length).
 template <typename S>
-SwitchTransform<S> switch_transform(const SlotPose<S>& ref, SwitchRotation rotation) {
+SwitchTransform<S> switch_transform(const SlotPose<S>& ref, SwitchRotation rotation,
+                                    const math::Vec3<S>& up_nav = math::Vec3<S>::UnitZ()) {
   SwitchTransform<S> t;
   t.p_ref_nav_m = ref.p_nav_m;
+  if (rotation == SwitchRotation::kIdentity) {
+    t.r_apply.setIdentity();
+    t.j_att.setZero();
+    return t;
+  }
   const math::Mat3<S> c = ref.q_nav.toRotationMatrix();
-  switch (rotation) {
-    case SwitchRotation::kFull:
-      t.r_apply = c;
-      t.j_att.setIdentity();
-      break;
-    case SwitchRotation::kYawOnly: {
-      t.r_apply = math::rotation_about_z<S>(math::yaw_of<S>(c));
-      const S h2 = c(0, 0) * c(0, 0) + c(1, 0) * c(1, 0);
-      t.j_att.setZero();
-      t.j_att(2, 0) = -c(2, 0) * c(0, 0) / h2;
-      t.j_att(2, 1) = -c(2, 0) * c(1, 0) / h2;
-      t.j_att(2, 2) = S(1);
-      break;
-    }
-    case SwitchRotation::kIdentity:
-      t.r_apply.setIdentity();
-      t.j_att.setZero();
-      break;
+  // A: the axes of a gravity-aligned frame (z up) in the current one. In a
+  // gravity-aligned current frame it is the identity, and the arithmetic below
+  // is exactly that of a level frame.
+  const bool level = up_nav == math::Vec3<S>::UnitZ();
+  const math::Mat3<S> a =
+      level ? math::Mat3<S>::Identity()
+            : math::Quat<S>::FromTwoVectors(math::Vec3<S>::UnitZ(), up_nav).toRotationMatrix();
+  const math::Mat3<S> cg = level ? c : math::Mat3<S>(a.transpose() * c);
+  // d(yaw of cg)/d(dsigma), dsigma in the gravity-aligned axes.
+  const S h2 = cg(0, 0) * cg(0, 0) + cg(1, 0) * cg(1, 0);
+  math::Mat3<S> jg = math::Mat3<S>::Zero();
+  jg(2, 0) = -cg(2, 0) * cg(0, 0) / h2;
+  jg(2, 1) = -cg(2, 0) * cg(1, 0) / h2;
+  jg(2, 2) = S(1);
+  t.j_att = level ? jg : math::Mat3<S>(a * jg * a.transpose());
+  if (rotation == SwitchRotation::kFull) {
+    t.r_apply = c;
+  } else {
+    const math::Mat3<S> yaw = math::rotation_about_z<S>(math::yaw_of<S>(cg));
+    t.r_apply = level ? yaw : math::Mat3<S>(a * yaw);
   }
   return t;
 }

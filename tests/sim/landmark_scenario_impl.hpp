@@ -41,11 +41,16 @@ struct TruthFrame {
     return s;
   }
   void switch_into(const Eigen::Vector3d& p_world, const Eigen::Quaterniond& q_world,
-                   estimation::SwitchRotation rotation) {
+                   const estimation::SwitchEvent& e) {
+    const estimation::SwitchRotation rotation = e.rotation;
     origin = p_world;
     const Eigen::Matrix3d c = q_world.toRotationMatrix();
     switch (rotation) {
-      case estimation::SwitchRotation::kFull: r = c; break;
+      case estimation::SwitchRotation::kFull: {
+        const Eigen::Matrix3d estimate = r * e.r_apply;
+        r = math::rotation_about_z<double>(math::yaw_of<double>(c) - math::yaw_of<double>(estimate)) * estimate;
+        break;
+      }
       case estimation::SwitchRotation::kYawOnly:
         r = math::rotation_about_z<double>(math::yaw_of<double>(c));
         break;
@@ -141,7 +146,7 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
       result.leg_peaks_m[world.time_s() < 0.5 * total_s ? 0 : 1].push_back(leg_peak_m);
       leg_peak_m = 0.0;
       const Landmark& l = world.landmarks()[event->landmark];
-      frame.switch_into(l.p_nav_prf_m, l.q_nav_prf, event->rotation);
+      frame.switch_into(l.p_nav_prf_m, l.q_nav_prf, *event);
       if (in_zoom) result.series.zoom_switch_t_s.push_back(double(truth_world.t_ns - zoom_start_ns) * 1e-9);
     }
     if (filter->counters().prfs_augmented != augmented_seen) {

@@ -107,6 +107,23 @@ TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
   }
 }
 
+TEST(LandmarkScenario, FullRotationSwitchesStayConsistent) {
+  // 15 min of full switches, consistent against the frame they define: the
+  // landmark's true origin and yaw, the tilt of its estimate (gravity exact).
+  LandmarkConfig c;
+  c.hours = 0.25;
+  c.progress_every_s = 0;
+  c.rotation = estimation::SwitchRotation::kFull;
+  const LandmarkResult r = run_landmark_flight(c, FilterVariant::kUdDouble);
+  EXPECT_FALSE(r.diverged);
+  EXPECT_GE(r.counters.switches, 50u);
+  for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
+                      r.stats.attitude.nees_mean()}) {
+    EXPECT_GE(nees, 0.5);
+    EXPECT_LE(nees, 1.5);
+  }
+}
+
 TEST(PrecisionScenario, FloatUdWithinOnePercentOfDoubleUd) {
   LandmarkConfig c;
   c.hours = 0.25;

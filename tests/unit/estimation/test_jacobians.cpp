@@ -248,23 +248,43 @@ Eigen::Matrix<double, 9, 15> documented_switch_jacobian(const NavState& x,
   return m;
 }
 
-void check_switch(SwitchRotation rotation, std::uint64_t seed) {
+/// The new frame a switch defines, from the reference's estimate and its
+/// truth: the estimate's tilt and the truth's yaw about up (full), the truth's
+/// yaw alone (yaw-only), the old axes (identity); the truth's origin.
+SwitchTransform<double> true_frame(const SlotPose<double>& ref, const SlotPose<double>& ref_true,
+                                   SwitchRotation rotation, const Vec3& up) {
+  SwitchTransform<double> t = switch_transform<double>(ref_true, rotation, up);
+  if (rotation == SwitchRotation::kFull) {
+    const Mat3 a = Quat::FromTwoVectors(Vec3::UnitZ(), up).toRotationMatrix();
+    const Mat3 c = ref.q_nav.toRotationMatrix(), c_true = ref_true.q_nav.toRotationMatrix();
+    const double yaw_error = math::yaw_of<double>(Mat3(a.transpose() * c_true)) -
+                             math::yaw_of<double>(Mat3(a.transpose() * c));
+    t.r_apply = a * math::rotation_about_z<double>(yaw_error) * a.transpose() * c;
+  }
+  return t;
+}
+
+void check_switch(SwitchRotation rotation, std::uint64_t seed, const Vec3& up = Vec3::UnitZ()) {
   Rng rng(seed);
   for (int trial = 0; trial < 10; ++trial) {
     const NavState x{3.0 * rand3(rng), 2.0 * rand3(rng), exp_q(2.0 * rand3(rng))};
     // Reference tilted by up to ~0.6 rad, any yaw.
     const SlotPose<double> ref{
         3.0 * rand3(rng), euler_q(0.6 * rand3(rng)(0), 0.6 * rand3(rng)(1), 3.0 * rand3(rng)(2))};
-    const SwitchTransform<double> t = switch_transform<double>(ref, rotation);
-    // r_apply is a rotation; yaw-only keeps the z axis; identity is I.
+    const SwitchTransform<double> t = switch_transform<double>(ref, rotation, up);
+    // r_apply is a rotation; yaw-only keeps the up axis; identity is I.
     EXPECT_LT((t.r_apply.transpose() * t.r_apply - Mat3::Identity()).norm(), 1e-12);
     if (rotation == SwitchRotation::kFull) {
       EXPECT_LT((t.r_apply - ref.q_nav.toRotationMatrix()).norm(), 1e-12);
     }
     if (rotation == SwitchRotation::kYawOnly) {
-      EXPECT_LT((t.r_apply.col(2) - Vec3::UnitZ()).norm(), 1e-12);
+      EXPECT_LT((t.r_apply.col(2) - up).norm(), 1e-12);
       // R^T C_ref has no yaw left: its x axis lies in the x-z plane.
       EXPECT_NEAR((t.r_apply.transpose() * ref.q_nav.toRotationMatrix())(1, 0), 0.0, 1e-12);
+    }
+    if (rotation != SwitchRotation::kIdentity) {
+      // J moves the frame about up only: gravity in the new frame is exact.
+      EXPECT_LT((t.j_att - up * (up.transpose() * t.j_att)).norm(), 1e-12);
     }
     if (rotation == SwitchRotation::kIdentity) {
       EXPECT_LT((t.r_apply - Mat3::Identity()).norm(), 1e-15);
@@ -274,7 +294,7 @@ void check_switch(SwitchRotation rotation, std::uint64_t seed) {
     const Quat q0 = t.orientation(x.q);
     const Eigen::MatrixXd num = numeric_jacobian(9, 15, [&](const Eigen::VectorXd& d) {
       const SlotPose<double> ref_true = perturbed(ref, d.segment<6>(9));
-      const SwitchTransform<double> tt = switch_transform<double>(ref_true, rotation);
+      const SwitchTransform<double> tt = true_frame(ref, ref_true, rotation, up);
       Eigen::VectorXd out(9);
       out.segment<3>(0) = tt.position(x.p + d.segment<3>(0)) - p0;
       out.segment<3>(3) = tt.vector(x.v + d.segment<3>(3)) - v0;
@@ -287,6 +307,12 @@ void check_switch(SwitchRotation rotation, std::uint64_t seed) {
 
 TEST(Jacobians, ReferenceSwitchFull) { check_switch(SwitchRotation::kFull, 6); }
 TEST(Jacobians, ReferenceSwitchYawOnly) { check_switch(SwitchRotation::kYawOnly, 7); }
+// After a full switch into a tilted landmark the frame is tilted: up is not z.
+const Vec3 kTiltedUp = Vec3(0.3, -0.2, 0.9).normalized();
+TEST(Jacobians, ReferenceSwitchFullInATiltedFrame) { check_switch(SwitchRotation::kFull, 9, kTiltedUp); }
+TEST(Jacobians, ReferenceSwitchYawOnlyInATiltedFrame) {
+  check_switch(SwitchRotation::kYawOnly, 10, kTiltedUp);
+}
 TEST(Jacobians, ReferenceSwitchIdentity) { check_switch(SwitchRotation::kIdentity, 8); }
 
 }  // namespace

@@ -60,10 +60,11 @@ Eigen::MatrixXd switch_matrix(const Snapshot& s, int ref_slot, const std::vector
 }
 
 /// Variance of the yaw of attitude q under attitude covariance p_att.
-double yaw_variance(const Quat& q, const Mat3& p_att) {
+/// Variance of the yaw (about up) of attitude q with attitude covariance p_att.
+double yaw_variance(const Quat& q, const Mat3& p_att, const Vec3& up = Vec3::UnitZ()) {
   const SwitchTransform<double> t =
-      switch_transform<double>(SlotPose<double>{Vec3::Zero(), q}, SwitchRotation::kYawOnly);
-  const Eigen::RowVector3d j = t.j_att.row(2);
+      switch_transform<double>(SlotPose<double>{Vec3::Zero(), q}, SwitchRotation::kYawOnly, up);
+  const Eigen::RowVector3d j = up.transpose() * t.j_att;  // J = up d(yaw)/d(dsigma)
   return j * p_att * j.transpose();
 }
 
@@ -116,6 +117,34 @@ class Switch : public ::testing::Test {
       return;
     }
     ADD_FAILURE() << "no clone to sight landmark " << landmark << " from";
+  }
+
+  /// After a switch into PRF 1: the landmark stays, at the origin of its
+  /// frame, yawed into it: position and yaw exact, its tilt as uncertain as
+  /// before the switch.
+  void expect_landmark_keeps_its_tilt(const SwitchTransform<double>& t) {
+    int ref = -1;
+    for (int i = 0; i < int(before_.slots.size()); ++i) {
+      const Slot<double>& s = before_.slots[std::size_t(i)];
+      if (s.kind == SlotKind::kPrf && s.landmark == 1) ref = i;
+    }
+    ASSERT_GE(ref, 0);
+    const Vec3 up = -f_->gravity_nav().cast<double>().normalized();
+    const int lm = *f_->prf_slot(1);
+    const Slot<double>& slot = f_->slot(lm);
+    EXPECT_EQ(slot.pose.p_nav_m, Vec3::Zero());
+    EXPECT_LT(attitude_difference(slot.pose.q_nav,
+                                  t.orientation(before_.slots[std::size_t(ref)].pose.q_nav))
+                  .norm(),
+              1e-12);
+    const int a = slot_index(lm) + kSlotAtt, a0 = slot_index(ref) + kSlotAtt;
+    const Mat3 att = after_.p.block(a, a, 3, 3), att0 = before_.p.block(a0, a0, 3, 3);
+    const int p = slot_index(lm) + kSlotPos;
+    EXPECT_LT(after_.p.block(p, p, 3, 3).norm(), 1e-15 * att0.norm());
+    EXPECT_LT(yaw_variance(slot.pose.q_nav, att, up), 1e-15 * att0.norm());
+    const Mat3 tilt_only = t.r_apply.transpose() * (Mat3::Identity() - t.j_att);
+    EXPECT_LT((att - tilt_only * att0 * tilt_only.transpose()).norm(), 1e-9 * att0.norm());
+    EXPECT_GT(att.trace(), 0.3 * att0.trace());
   }
 
   /// Switches with no IMU data since the last cycle and checks the covariance
@@ -231,21 +260,7 @@ TEST_F(Switch, IntoPrfYawOnly) {
   EXPECT_LT((p_after - relative).norm(), 1e-9 * relative.norm());
   // It is not the absolute position variance (the PRF uncertainty dominates).
   EXPECT_GT((p_after - before_.p.topLeftCorner(3, 3)).norm(), 0.1 * relative.norm());
-  // The landmark stays, at the origin of its frame, yawed into it: position
-  // and yaw exact, its tilt as uncertain as before the switch.
-  const int lm = *f_->prf_slot(1);
-  const Slot<double>& slot = f_->slot(lm);
-  EXPECT_EQ(slot.pose.p_nav_m, Vec3::Zero());
-  EXPECT_LT(attitude_difference(slot.pose.q_nav, t.orientation(before_.slots[std::size_t(ref)].pose.q_nav)).norm(),
-            1e-12);
-  const int a = slot_index(lm) + kSlotAtt, a0 = slot_index(ref) + kSlotAtt;
-  const Mat3 att = after_.p.block(a, a, 3, 3), att0 = before_.p.block(a0, a0, 3, 3);
-  const int p = slot_index(lm) + kSlotPos;
-  EXPECT_LT(after_.p.block(p, p, 3, 3).norm(), 1e-15 * att0.norm());
-  EXPECT_LT(yaw_variance(slot.pose.q_nav, att), 1e-15 * att0.norm());
-  const Mat3 tilt_only = t.r_apply.transpose() * (Mat3::Identity() - t.j_att);
-  EXPECT_LT((att - tilt_only * att0 * tilt_only.transpose()).norm(), 1e-9 * att0.norm());
-  EXPECT_GT(att.trace(), 0.3 * att0.trace());
+  expect_landmark_keeps_its_tilt(t);
 }
 
 TEST_F(Switch, TheFramesLandmarkIsTheLastPrfDropped) {
@@ -273,6 +288,9 @@ TEST_F(Switch, IntoPrfFull) {
   const Vec3 g = f_->gravity_nav().cast<double>();
   EXPECT_LT((g - t.r_apply.transpose() * Vec3(0, 0, -kGravity)).norm(), 1e-12);
   EXPECT_GT(std::acos(-g.z() / g.norm()), 0.2);
+  // The frame takes the landmark's estimated tilt as exact: the landmark
+  // keeps its tilt error, as after a yaw-only switch.
+  expect_landmark_keeps_its_tilt(t);
 }
 
 TEST_F(Switch, APrfAugmentationWaitsForTheCycleAfterASwitchAndLosesNothing) {
@@ -377,13 +395,17 @@ TEST_F(Switch, IntoCurrentPoseYawOnly) {
 TEST_F(Switch, IntoCurrentPoseFullAndIdentity) {
   start(make_options(1, true));
   const Snapshot pre = snapshot(*f_);
-  switch_and_check(false, SwitchRotation::kFull);
+  const SwitchTransform<double> t = switch_and_check(false, SwitchRotation::kFull);
   EXPECT_LT(after_.p.topLeftCorner(3, 3).cwiseAbs().maxCoeff(),
             1e-12 * pre.p.topLeftCorner(3, 3).trace());
-  EXPECT_LT(after_.p.block(kAtt, kAtt, 3, 3).cwiseAbs().maxCoeff(),
-            1e-12 * pre.p.block(kAtt, kAtt, 3, 3).trace());
   EXPECT_LT(after_.x.p_nav_body_m.norm(), 1e-12);
   EXPECT_LT(attitude_difference(after_.x.q_nav_body, Quat::Identity()).norm(), 1e-12);
+  // The body's yaw is exact in the new frame; its tilt error stays.
+  const Mat3 att = after_.p.block(kAtt, kAtt, 3, 3), att0 = before_.p.block(kAtt, kAtt, 3, 3);
+  const Vec3 up = -f_->gravity_nav().cast<double>().normalized();
+  EXPECT_LT(yaw_variance(after_.x.q_nav_body, att, up), 1e-12 * att0.trace());
+  const Mat3 tilt_only = t.r_apply.transpose() * (Mat3::Identity() - t.j_att);
+  EXPECT_LT((att - tilt_only * att0 * tilt_only.transpose()).norm(), 1e-9 * att0.norm());
   // Identity: only the origin moves; the attitude covariance stays.
   run(8);
   const Snapshot pre2 = snapshot(*f_);
@@ -397,13 +419,16 @@ TEST_F(Switch, IntoCurrentPoseFullAndIdentity) {
 
 TEST_F(Switch, EstimateRelativeToTrueLandmarkAfterFullSwitch) {
   start(make_options(1, true));
-  switch_and_check(true, SwitchRotation::kFull);
+  const SwitchTransform<double> t = switch_and_check(true, SwitchRotation::kFull);
   observe_ = true;
   run(100);  // VO keeps running in the new frame
   EXPECT_EQ(f_->rejections().total(), 0u);
-  // Truth in the true landmark frame.
+  // Truth in the new frame: the landmark's true origin and yaw, the tilt of
+  // its estimate at the switch.
   const DirectState<double>& x = sim_->truth().state();
-  const Mat3 r = kLandmark.q_nav.toRotationMatrix();
+  const double yaw_error = math::yaw_of<double>(Mat3(kLandmark.q_nav.toRotationMatrix())) -
+                           math::yaw_of<double>(t.r_apply);
+  const Mat3 r = math::rotation_about_z<double>(yaw_error) * t.r_apply;
   const Vec3 p_true = r.transpose() * (x.p_nav_body_m - kLandmark.p_nav_m);
   const Vec3 v_true = r.transpose() * x.v_nav_body_mps;
   const Quat q_true = Quat(r.transpose()) * x.q_nav_body;
@@ -415,11 +440,11 @@ TEST_F(Switch, EstimateRelativeToTrueLandmarkAfterFullSwitch) {
     EXPECT_LT(std::abs(dv(i)), 5.0 * std::sqrt(s.p(kVel + i, kVel + i))) << i;
     EXPECT_LT(std::abs(da(i)), 5.0 * std::sqrt(s.p(kAtt + i, kAtt + i))) << i;
   }
-  // Gravity in the new frame agrees with the true landmark tilt to the PRF accuracy.
+  // Gravity in the new frame is exact.
   const Vec3 g_true = r.transpose() * Vec3(0, 0, -kGravity);
-  EXPECT_LT(std::acos(std::clamp(
-                g_true.dot(f_->gravity_nav().cast<double>()) / (kGravity * kGravity), -1.0, 1.0)),
-            0.05);
+  EXPECT_LT((g_true - f_->gravity_nav().cast<double>()).norm(), 1e-12 * kGravity);
+  // The frame is the landmark's up to the PRF accuracy.
+  EXPECT_LT(attitude_difference(Quat(r), kLandmark.q_nav).norm(), 0.05);
 }
 
 TEST_F(Switch, ReferenceLandmarkObservationIsAnAbsolutePoseUpdate) {
