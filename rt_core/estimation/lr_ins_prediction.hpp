@@ -303,10 +303,7 @@ void LrIns<S, Cov>::cycle() {
       for (int i = lead; i < count; ++i) {
         if (i != switch_slot) order[std::size_t(kept++)] = i;
       }
-      // Up in the current frame; exactly z in a gravity-aligned one.
-      const math::Vec3<double> up = g_nav_.head<2>().isZero(0.0) && g_nav_.z() < 0.0 ? math::Vec3<double>::UnitZ()
-                                                                 : math::Vec3<double>(-g_nav_.normalized());
-      transform = switch_transform<double>(ref, switch_->rotation, up);
+      transform = switch_transform<double>(ref, switch_->rotation, g_nav_);
       build_switch_rows(*transform, next, order, kept, switch_slot);
     }
   }

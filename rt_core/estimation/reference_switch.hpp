@@ -52,10 +52,10 @@ struct SwitchTransform {
 };
 
 /// The transform into a reference with pose (p_ref, q_ref) in the current
-/// frame, whose axis against gravity is up_nav (unit length).
+/// frame, whose gravity is g_nav (any length).
 template <typename S>
 SwitchTransform<S> switch_transform(const SlotPose<S>& ref, SwitchRotation rotation,
-                                    const math::Vec3<S>& up_nav = math::Vec3<S>::UnitZ()) {
+                                    const math::Vec3<S>& g_nav = -math::Vec3<S>::UnitZ()) {
   SwitchTransform<S> t;
   t.p_ref_nav_m = ref.p_nav_m;
   if (rotation == SwitchRotation::kIdentity) {
@@ -67,10 +67,10 @@ SwitchTransform<S> switch_transform(const SlotPose<S>& ref, SwitchRotation rotat
   // A: the axes of a gravity-aligned frame (z up) in the current one. In a
   // gravity-aligned current frame it is the identity, and the arithmetic below
   // is exactly that of a level frame.
-  const bool level = up_nav == math::Vec3<S>::UnitZ();
+  const bool level = g_nav.x() == S(0) && g_nav.y() == S(0) && g_nav.z() < S(0);
   const math::Mat3<S> a =
       level ? math::Mat3<S>::Identity()
-            : math::Quat<S>::FromTwoVectors(math::Vec3<S>::UnitZ(), up_nav).toRotationMatrix();
+            : math::Quat<S>::FromTwoVectors(math::Vec3<S>::UnitZ(), -g_nav).toRotationMatrix();
   const math::Mat3<S> cg = level ? c : math::Mat3<S>(a.transpose() * c);
   // d(yaw of cg)/d(dsigma), dsigma in the gravity-aligned axes.
   const S h2 = cg(0, 0) * cg(0, 0) + cg(1, 0) * cg(1, 0);

@@ -86,6 +86,15 @@ TEST(LegPeaks, SpreadAndTwoSampleKolmogorovSmirnov) {
   EXPECT_LT(ks_two_sample(a, shifted).p, 1e-6);
 }
 
+/// The band for the mean NEES per dof of every block: [0.5, 1.5].
+void expect_nees_in_band(const LandmarkResult& r) {
+  for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
+                      r.stats.attitude.nees_mean()}) {
+    EXPECT_GE(nees, 0.5);
+    EXPECT_LE(nees, 1.5);
+  }
+}
+
 TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
   LandmarkConfig c;
   c.hours = 0.5;
@@ -100,11 +109,7 @@ TEST(LandmarkScenario, SwitchesKeepCovariancesBoundedAndConsistent) {
   // Every leg between two switches peaks alike in both halves.
   EXPECT_EQ(r.leg_peaks_m[0].size() + r.leg_peaks_m[1].size(), r.counters.switches);
   EXPECT_GT(ks_two_sample(r.leg_peaks_m[0], r.leg_peaks_m[1]).p, 0.01);
-  for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
-                      r.stats.attitude.nees_mean()}) {
-    EXPECT_GE(nees, 0.5);
-    EXPECT_LE(nees, 1.5);
-  }
+  expect_nees_in_band(r);
 }
 
 TEST(LandmarkScenario, FullRotationSwitchesStayConsistent) {
@@ -117,11 +122,7 @@ TEST(LandmarkScenario, FullRotationSwitchesStayConsistent) {
   const LandmarkResult r = run_landmark_flight(c, FilterVariant::kUdDouble);
   EXPECT_FALSE(r.diverged);
   EXPECT_GE(r.counters.switches, 50u);
-  for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
-                      r.stats.attitude.nees_mean()}) {
-    EXPECT_GE(nees, 0.5);
-    EXPECT_LE(nees, 1.5);
-  }
+  expect_nees_in_band(r);
 }
 
 TEST(PrecisionScenario, FloatUdWithinOnePercentOfDoubleUd) {

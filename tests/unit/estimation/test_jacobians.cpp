@@ -253,7 +253,7 @@ Eigen::Matrix<double, 9, 15> documented_switch_jacobian(const NavState& x,
 /// yaw alone (yaw-only), the old axes (identity); the truth's origin.
 SwitchTransform<double> true_frame(const SlotPose<double>& ref, const SlotPose<double>& ref_true,
                                    SwitchRotation rotation, const Vec3& up) {
-  SwitchTransform<double> t = switch_transform<double>(ref_true, rotation, up);
+  SwitchTransform<double> t = switch_transform<double>(ref_true, rotation, -up);
   if (rotation == SwitchRotation::kFull) {
     const Mat3 a = Quat::FromTwoVectors(Vec3::UnitZ(), up).toRotationMatrix();
     const Mat3 c = ref.q_nav.toRotationMatrix(), c_true = ref_true.q_nav.toRotationMatrix();
@@ -271,7 +271,7 @@ void check_switch(SwitchRotation rotation, std::uint64_t seed, const Vec3& up = 
     // Reference tilted by up to ~0.6 rad, any yaw.
     const SlotPose<double> ref{
         3.0 * rand3(rng), euler_q(0.6 * rand3(rng)(0), 0.6 * rand3(rng)(1), 3.0 * rand3(rng)(2))};
-    const SwitchTransform<double> t = switch_transform<double>(ref, rotation, up);
+    const SwitchTransform<double> t = switch_transform<double>(ref, rotation, -up);
     // r_apply is a rotation; yaw-only keeps the up axis; identity is I.
     EXPECT_LT((t.r_apply.transpose() * t.r_apply - Mat3::Identity()).norm(), 1e-12);
     if (rotation == SwitchRotation::kFull) {

@@ -63,7 +63,7 @@ Eigen::MatrixXd switch_matrix(const Snapshot& s, int ref_slot, const std::vector
 /// Variance of the yaw (about up) of attitude q with attitude covariance p_att.
 double yaw_variance(const Quat& q, const Mat3& p_att, const Vec3& up = Vec3::UnitZ()) {
   const SwitchTransform<double> t =
-      switch_transform<double>(SlotPose<double>{Vec3::Zero(), q}, SwitchRotation::kYawOnly, up);
+      switch_transform<double>(SlotPose<double>{Vec3::Zero(), q}, SwitchRotation::kYawOnly, -up);
   const Eigen::RowVector3d j = up.transpose() * t.j_att;  // J = up d(yaw)/d(dsigma)
   return j * p_att * j.transpose();
 }
