@@ -29,13 +29,17 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 find_package(CycloneDDS REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
+# The rooms, from the bottom up (README "Layout"; tools/check_layers.py).
 add_subdirectory(hal)
 add_subdirectory(drivers)
 add_subdirectory(rt_core)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/companion/CMakeLists.txt)
-  add_subdirectory(companion)
-endif()
+add_subdirectory(messages)
+add_subdirectory(sim)
+add_subdirectory(companion)
+add_subdirectory(tools)
 
 if(NAVBOX_BUILD_TESTS)
   enable_testing()

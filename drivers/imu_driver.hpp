@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "rt_core/estimation/inputs.hpp"
+#include "hal/interfaces/imu_sample.hpp"
 
 namespace navbox::drivers {
 
@@ -25,7 +25,7 @@ class ImuDriver {
   /// data-ready edge or the imu thread's wake time) and `pressure_mbar` the
   /// part's barometer (0 for a part without one). RT-safe: no allocation, no
   /// lock, no exception.
-  virtual bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) = 0;
+  virtual bool read_imu(std::int64_t t_ns, hal::ImuSample& out, double& pressure_mbar) = 0;
   /// The part, e.g. "ADIS16470"; "IMU" before a successful probe.
   [[nodiscard]] virtual const char* part_name() const = 0;
   /// The rejections so far, one entry per reason the driver has (at most

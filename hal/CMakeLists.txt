@@ -1,12 +1,11 @@
-# Hardware abstraction layer: the interfaces (hal/interfaces), the Linux port
-# (hal/linux), the board-file reader (hal/board) and the mock HAL with the
-# simulated world and simulated devices (hal/mock).
+# Hardware abstraction layer: the interfaces and the sample vocabulary the
+# drivers produce (hal/interfaces, hal/common), the Linux port (hal/linux),
+# the board-file reader (hal/board) and the mock ports (hal/mock).
 add_library(navbox_hal INTERFACE)
 target_include_directories(navbox_hal INTERFACE ${PROJECT_SOURCE_DIR})
 target_compile_features(navbox_hal INTERFACE cxx_std_20)
+target_link_libraries(navbox_hal INTERFACE Eigen3::Eigen)  # the sample vocabulary
 
 foreach(room linux board mock)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
-    add_subdirectory(${room})
-  endif()
+  add_subdirectory(${room})
 endforeach()

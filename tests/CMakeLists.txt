@@ -1,15 +1,9 @@
+# Tests only: unit tests on the mock ports, scenario runs in virtual time,
+# multi-process DDS tests, navbox-rt as a whole, the tools' own tests,
+# benchmarks, and the layer check.
 include(GoogleTest)
-add_subdirectory(plot)
-add_subdirectory(unit)
-add_subdirectory(unit/world)
-add_subdirectory(unit/estimation)
-add_subdirectory(bench)
-add_subdirectory(sim)
-
-# Rooms added by the navbox-rt issue; each is skipped until it has a CMakeLists.txt.
-add_subdirectory(unit/control)
-add_subdirectory(unit/vehicle)
-foreach(dir unit/executive unit/hal_linux unit/board unit/drivers integration rt wcet latency)
+foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/executive unit/hal_linux unit/board
+            unit/drivers plot bench sim integration rt latency wcet layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

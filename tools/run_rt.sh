@@ -1,24 +1,25 @@
 #!/usr/bin/env bash
 # The main job on the mock HAL: installs missing dependencies, builds
-# navbox-rt and navbox-vo (release preset), starts the simulated VO process
-# and runs navbox-rt on the pc-sim board in real time: the simulated
+# navbox-rt-sim (navbox-rt's process on the simulated hardware) and navbox-vo
+# (release preset), starts the simulated VO process and runs navbox-rt-sim on
+# the pc-sim board in real time: the simulated
 # quadrotor flies the square mission closed loop on navbox-rt's own estimate
 # (the control thread's position controller and state machine through the
 # real autopilot-link driver and the mock CAN bus), with the simulated
-# ADIS16407, camera trigger line and world inside navbox-rt, and delta poses
+# ADIS16407, camera trigger line and world inside navbox-rt-sim, and delta poses
 # from navbox-vo over Cyclone DDS (loopback). Prints a health line each
 # second, the flight's transitions and the per-thread report; writes
 # out/rt.json.
 #   tools/run_rt.sh                        # the square mission (about 50 s)
-#   tools/run_rt.sh --mission window       # another mission (navbox-rt --help)
-#   tools/run_rt.sh --duration 60          # replay the thesis flight instead; extra args go to navbox-rt
+#   tools/run_rt.sh --mission window       # another mission (navbox-rt-sim --help)
+#   tools/run_rt.sh --duration 60          # replay the thesis flight instead; extra args go to navbox-rt-sim
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "${repo_root}"
 
 .ci/install_deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target navbox-rt navbox-vo
+cmake --build --preset release --target navbox-rt-sim navbox-vo
 
 domain="${NAVBOX_DOMAIN:-42}"
 rt_args=(--board boards/pc-sim --domain "${domain}" --loopback --json out/rt.json)
@@ -31,5 +32,5 @@ mkdir -p out
 build/release/companion/vo/navbox-vo --source sim --domain "${domain}" --loopback --f 14.6 2> out/vo.log &
 vo_pid=$!
 trap 'kill "${vo_pid}" 2>/dev/null || true' EXIT
-build/release/rt_core/app/navbox-rt "${rt_args[@]}" "$@"
+build/release/sim/pc_sim/navbox-rt-sim "${rt_args[@]}" "$@"
 echo "report: out/rt.json (navbox-vo's log: out/vo.log)"

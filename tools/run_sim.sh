@@ -14,5 +14,5 @@ mkdir -p out
 if [[ $# -eq 0 ]]; then
   set -- flight --f 9.5 --delay 0.1 --seed 1 --json out/flight.json --plot out/flight.png
 fi
-build/release/tests/sim/navbox-sim "$@"
+build/release/sim/scenarios/navbox-sim "$@"
 echo "report: out/ (JSON and PNG where asked for)"

@@ -3,7 +3,7 @@ add_library(navbox_vo_sim STATIC
   sim_vo_daemon.cpp
   sim_vo_source.cpp
   vo_options.cpp)
-target_link_libraries(navbox_vo_sim PUBLIC navbox_link navbox_sim_world)
+target_link_libraries(navbox_vo_sim PUBLIC navbox_messages navbox_sim_world)
 navbox_target_defaults(navbox_vo_sim)
 
 add_executable(navbox-vo main.cpp)

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <ctime>
 
-#include "rt_core/link/loopback_config.hpp"
-#include "rt_core/link/topics.hpp"
+#include "messages/loopback_config.hpp"
+#include "messages/topics.hpp"
 
 namespace navbox::vo {
 

@@ -12,8 +12,8 @@
 #include "companion/vo/trigger_pose_pairing.hpp"
 #include "companion/vo/vo_options.hpp"
 #include "hal/interfaces/status.hpp"
-#include "rt_core/link/dds_participant.hpp"
-#include "rt_core/link/msg_conversions.hpp"
+#include "messages/dds_participant.hpp"
+#include "messages/msg_conversions.hpp"
 
 namespace navbox::vo {
 

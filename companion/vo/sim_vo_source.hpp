@@ -1,5 +1,5 @@
 // The simulated VO of `navbox-vo --source sim`: the keyframe delta-pose
-// sensor of the simulated world (hal/mock/world/keyframe_vo_sensor.hpp) fed
+// sensor of the simulated world (sim/world/keyframe_vo_sensor.hpp) fed
 // with trigger/pose pairs received over DDS instead of an in-process truth.
 // The truth topic already carries the camera pose, so the sensor runs with
 // identity extrinsics on a "body" that is the camera: its delta poses are
@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "companion/vo/trigger_pose_pairing.hpp"
-#include "hal/mock/world/keyframe_vo_sensor.hpp"
+#include "sim/world/keyframe_vo_sensor.hpp"
 
 namespace navbox::vo {
 

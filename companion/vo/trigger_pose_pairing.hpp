@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "rt_core/estimation/inputs.hpp"
-#include "rt_core/link/out_samples.hpp"
+#include "messages/out_samples.hpp"
 
 namespace navbox::vo {
 

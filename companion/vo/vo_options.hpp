@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "hal/mock/world/keyframe_vo_sensor.hpp"
+#include "sim/world/keyframe_vo_sensor.hpp"
 
 namespace navbox::vo {
 

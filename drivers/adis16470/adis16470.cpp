@@ -243,7 +243,7 @@ Adis16470ReadResult Adis16470::reject(Adis16470ReadResult result, Adis16470Sampl
   return result;
 }
 
-Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, estimation::ImuSample& out,
+Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, hal::ImuSample& out,
                                            Adis16470SampleInfo& info) {
   ++counters_.reads;
   info.diag_stat = 0;
@@ -326,7 +326,7 @@ std::size_t Adis16470::rejection_counts(std::span<ImuRejectionCount> out) const 
   return n;
 }
 
-bool Adis16470::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {
+bool Adis16470::read_imu(std::int64_t t_ns, hal::ImuSample& out, double& pressure_mbar) {
   Adis16470SampleInfo info;
   pressure_mbar = 0.0;  // no barometer on the ADIS16470
   return read_sample(t_ns, out, info) == Adis16470ReadResult::kOk;

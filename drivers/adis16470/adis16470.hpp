@@ -92,8 +92,8 @@ class Adis16470 final : public ImuDriver {
 
   /// One burst read, scaled to SI and validated. out is written only when
   /// the result is kOk (out.t_ns = t_ns). info is always written. RT-safe.
-  Adis16470ReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, Adis16470SampleInfo& info);
-  bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
+  Adis16470ReadResult read_sample(std::int64_t t_ns, hal::ImuSample& out, Adis16470SampleInfo& info);
+  bool read_imu(std::int64_t t_ns, hal::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return probed_ ? "ADIS16470" : "IMU"; }
   std::size_t rejection_counts(std::span<ImuRejectionCount> out) const override;
 

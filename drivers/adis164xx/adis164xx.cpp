@@ -311,7 +311,7 @@ AdisReadResult Adis164xx::reject(AdisReadResult result, AdisSampleInfo& info) {
   return result;
 }
 
-AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, estimation::ImuSample& out,
+AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, hal::ImuSample& out,
                                       AdisSampleInfo& info) {
   ++counters_.reads;
   info.diag_stat = 0;
@@ -423,7 +423,7 @@ std::size_t Adis164xx::rejection_counts(std::span<ImuRejectionCount> out) const 
   return n;
 }
 
-bool Adis164xx::read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) {
+bool Adis164xx::read_imu(std::int64_t t_ns, hal::ImuSample& out, double& pressure_mbar) {
   AdisSampleInfo info;
   if (read_sample(t_ns, out, info) != AdisReadResult::kOk) return false;
   pressure_mbar = info.pressure_mbar;

@@ -15,7 +15,7 @@
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/spi_device.hpp"
 #include "hal/interfaces/status.hpp"
-#include "rt_core/estimation/inputs.hpp"
+#include "hal/interfaces/imu_sample.hpp"
 
 namespace navbox::drivers {
 
@@ -98,8 +98,8 @@ class Adis164xx final : public ImuDriver {
   /// One burst read, scaled to SI and validated. out is written only when
   /// the result is kOk (out.t_ns = t_ns: the data-ready edge or the imu
   /// thread's wake time). info is always written. RT-safe.
-  AdisReadResult read_sample(std::int64_t t_ns, estimation::ImuSample& out, AdisSampleInfo& info);
-  bool read_imu(std::int64_t t_ns, estimation::ImuSample& out, double& pressure_mbar) override;
+  AdisReadResult read_sample(std::int64_t t_ns, hal::ImuSample& out, AdisSampleInfo& info);
+  bool read_imu(std::int64_t t_ns, hal::ImuSample& out, double& pressure_mbar) override;
   [[nodiscard]] const char* part_name() const override { return part_ ? part_->name : "IMU"; }
   std::size_t rejection_counts(std::span<ImuRejectionCount> out) const override;
 

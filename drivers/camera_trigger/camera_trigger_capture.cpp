@@ -100,7 +100,7 @@ CaptureOutcome CameraTriggerCapture::reject(LineState& s, TriggerRejection r) {
 }
 
 void CameraTriggerCapture::emit(LineState& s, const Candidate& c,
-                                estimation::TriggerEvent& exposure) {
+                                hal::TriggerEvent& exposure) {
   const bool restart = !s.locked || c.relock;
   const std::int64_t advance = restart ? 1 : c.slot;
   s.seq += static_cast<std::uint64_t>(advance);
@@ -119,7 +119,7 @@ void CameraTriggerCapture::emit(LineState& s, const Candidate& c,
 }
 
 CaptureOutcome CameraTriggerCapture::classify(const hal::EdgeEvent& edge,
-                                              estimation::TriggerEvent& exposure) {
+                                              hal::TriggerEvent& exposure) {
   // Request-wide sequence: any gap is an edge the kernel dropped.
   if (have_request_seqno_ && edge.seqno != last_request_seqno_ + 1U) {
     const std::uint32_t gap = edge.seqno - last_request_seqno_ - 1U;  // modular
@@ -226,7 +226,7 @@ CaptureOutcome CameraTriggerCapture::classify(const hal::EdgeEvent& edge,
   return finish(edge_outcome);
 }
 
-bool CameraTriggerCapture::flush(std::int64_t now_ns, estimation::TriggerEvent& exposure) {
+bool CameraTriggerCapture::flush(std::int64_t now_ns, hal::TriggerEvent& exposure) {
   for (std::size_t i = 0; i < line_count_; ++i) {
     LineState& s = lines_[i];
     if (s.pending.active && (s.pending.relock || now_ns > s.pending.window_end_ns)) {
@@ -249,7 +249,7 @@ std::int64_t CameraTriggerCapture::earliest_window_end_ns() const {
 }
 
 CaptureOutcome CameraTriggerCapture::step(hal::GpioEdgeInput& input, std::int64_t timeout_ns,
-                                          estimation::TriggerEvent& exposure, hal::Status& status) {
+                                          hal::TriggerEvent& exposure, hal::Status& status) {
   status = hal::Status::success();
   std::int64_t now_ns = clock_.now_ns();
   if (flush(now_ns, exposure)) return CaptureOutcome::kExposure;

@@ -1,5 +1,5 @@
 // Camera trigger capture: turns GPIO edge events (any hal::GpioEdgeInput)
-// into estimation::TriggerEvent {line, seq, t_ns} — the clone requests of the
+// into hal::TriggerEvent {line, seq, t_ns} — the clone requests of the
 // LR-INS (DESIGN.md "trigger" thread) — and refuses, and counts, everything
 // that is not one exposure start of a configured camera.
 //
@@ -54,7 +54,7 @@
 
 #include "hal/interfaces/clock.hpp"
 #include "hal/interfaces/gpio_edge_input.hpp"
-#include "rt_core/estimation/inputs.hpp"
+#include "hal/interfaces/trigger_event.hpp"
 
 namespace navbox::drivers {
 
@@ -132,13 +132,13 @@ class CameraTriggerCapture {
   /// timeout_ns or the end of an open window) for one edge and classifies it.
   /// kExposure: `exposure` is filled. kDeviceError: `status` says why.
   CaptureOutcome step(hal::GpioEdgeInput& input, std::int64_t timeout_ns,
-                      estimation::TriggerEvent& exposure, hal::Status& status);
+                      hal::TriggerEvent& exposure, hal::Status& status);
 
   /// Per-edge logic. kExposure when an exposure is handed on (this edge, or
   /// the best one of a window this edge closed).
-  CaptureOutcome classify(const hal::EdgeEvent& edge, estimation::TriggerEvent& exposure);
+  CaptureOutcome classify(const hal::EdgeEvent& edge, hal::TriggerEvent& exposure);
   /// Hands on the best edge of a window that ended before now_ns, if any.
-  bool flush(std::int64_t now_ns, estimation::TriggerEvent& exposure);
+  bool flush(std::int64_t now_ns, hal::TriggerEvent& exposure);
 
   [[nodiscard]] const CameraTriggerCounters& counters() const { return counters_; }
   /// Counters of a configured line (nullptr for another line).
@@ -175,7 +175,7 @@ class CameraTriggerCapture {
   LineState* find(std::uint32_t line);
   static CaptureOutcome reject(LineState& s, TriggerRejection r);
   /// Hands on `c` as the next exposure of line s.
-  void emit(LineState& s, const Candidate& c, estimation::TriggerEvent& exposure);
+  void emit(LineState& s, const Candidate& c, hal::TriggerEvent& exposure);
   /// The earliest end of an open window over all lines (INT64_MAX if none).
   [[nodiscard]] std::int64_t earliest_window_end_ns() const;
 

@@ -1,6 +1,8 @@
 #include "rt_core/app/filter_setup.hpp"
 
-#include "hal/mock/world/filter_imu_noise.hpp"
+#include "drivers/adis16470/adis16470_noise.hpp"
+#include "drivers/adis164xx/adis16407_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
 
 namespace navbox::app {
 namespace {
@@ -17,12 +19,12 @@ estimation::CameraExtrinsics camera_extrinsics(const board::CameraConfig& c) {
 
 }  // namespace
 
-sim::ImuNoise imu_datasheet_noise(board::ImuModel model) {
-  return model == board::ImuModel::kAdis16470 ? sim::ImuNoise::adis16470() : sim::ImuNoise::adis16407();
+drivers::ImuNoise imu_datasheet_noise(board::ImuModel model) {
+  return model == board::ImuModel::kAdis16470 ? drivers::adis16470_noise() : drivers::adis16407_noise();
 }
 
 estimation::ImuNoiseDensities imu_noise(board::ImuModel model) {
-  return sim::filter_imu_noise(imu_datasheet_noise(model));
+  return estimation::imu_noise_densities(imu_datasheet_noise(model));
 }
 
 estimation::LrInsOptions filter_options(const board::BoardConfig& b) {

@@ -4,14 +4,14 @@
 #pragma once
 
 #include "hal/board/board_config.hpp"
-#include "hal/mock/world/imu_noise.hpp"
+#include "drivers/imu_noise.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 
 namespace navbox::app {
 
-/// The data-sheet noise of the board's IMU (hal/mock/world/imu_noise.cpp
-/// documents the figures); the simulated chip of pc-sim uses the same.
-[[nodiscard]] sim::ImuNoise imu_datasheet_noise(board::ImuModel model);
+/// The data-sheet noise of the board's IMU (beside its driver:
+/// drivers/adis164xx/adis16407_noise.cpp, drivers/adis16470/adis16470_noise.cpp).
+[[nodiscard]] drivers::ImuNoise imu_datasheet_noise(board::ImuModel model);
 /// The same as the filter models it.
 [[nodiscard]] estimation::ImuNoiseDensities imu_noise(board::ImuModel model);
 

@@ -131,8 +131,7 @@ void HealthReporter::fill(link::Health& out, std::int64_t now_ns) const {
   if (channels_.filter_status.try_read(fs)) out.filter_rejections = fs.rejections;
 }
 
-bool HealthReporter::print_final(std::FILE* out, const std::string& json_file, const std::string& board_name,
-                                 double wall_s, const std::string& extra_json) const {
+void HealthReporter::print_final(std::FILE* out) const {
   std::fprintf(out, "\nthread     steps      exec p50/p99/max [us]     wake-up p99/max [us]  overruns  skipped  allocs\n");
   for (const TaskStats* t : tasks_) {
     const TaskFigures f = figures_of(*t);
@@ -173,59 +172,53 @@ bool HealthReporter::print_final(std::FILE* out, const std::string& json_file, c
     std::fprintf(out, "estimate vs truth (1 kHz direct state): position RMS %.3f m (max %.3f), velocity RMS %.3f m/s, yaw RMS %.2f deg\n",
                  rms_p, max_p_, rms_v, rms_yaw * 180.0 / 3.14159265358979);
   }
-  if (json_file.empty()) return true;
-  std::FILE* j = std::fopen(json_file.c_str(), "w");
-  if (!j) {
-    std::fprintf(stderr, "navbox-rt: cannot write %s\n", json_file.c_str());
-    return false;
-  }
-  std::fprintf(j, "{\n  \"board\": \"%s\",\n  \"wall_s\": %.3f,\n  \"threads\": {\n", board_name.c_str(), wall_s);
-  for (std::size_t i = 0; i < tasks_.size(); ++i) {
-    const TaskStats* t = tasks_[i];
+}
+
+nlohmann::json HealthReporter::report_json(const std::string& board_name, double wall_s) const {
+  const double rms_p = error_samples_ ? std::sqrt(sum_p2_ / double(error_samples_)) : 0.0;
+  const double rms_v = error_samples_ ? std::sqrt(sum_v2_ / double(error_samples_)) : 0.0;
+  const double rms_yaw = error_samples_ ? std::sqrt(sum_yaw2_ / double(error_samples_)) : 0.0;
+  nlohmann::json j = {{"board", board_name}, {"wall_s", wall_s}};
+  nlohmann::json& threads = j["threads"] = nlohmann::json::object();
+  for (const TaskStats* t : tasks_) {
     const TaskFigures f = figures_of(*t);
     const auto& x = f.exec.execution;
     const auto& w = f.deadline.wakeup_latency;
-    std::fprintf(j,
-                 "    \"%s\": {\"steps\": %llu, \"exec_us\": {\"min\": %.2f, \"mean\": %.2f, \"p50\": %.2f, \"p99\": %.2f, \"max\": %.2f}, "
-                 "\"wakeup_latency_us\": {\"p99\": %.2f, \"max\": %.2f}, \"late_wakeups\": %llu, \"overruns\": %llu, "
-                 "\"skipped_periods\": %llu, \"allocations_after_start\": %llu, \"allocations_counted\": %s}%s\n",
-                 t->name, static_cast<unsigned long long>(t->steps.load()), us(x.count ? x.min_ns : 0),
-                 x.mean_ns() * 1e-3, us(x.p50_ns()), us(x.p99_ns()), us(x.count ? x.max_ns : 0), us(w.p99_ns()),
-                 us(w.count ? w.max_ns : 0), static_cast<unsigned long long>(f.deadline.late_wakeups),
-                 static_cast<unsigned long long>(f.deadline.overruns),
-                 static_cast<unsigned long long>(f.deadline.skipped_periods),
-                 static_cast<unsigned long long>(t->audit.allocations()), t->audit.counting() ? "true" : "false",
-                 i + 1 < tasks_.size() ? "," : "");
+    threads[t->name] = {
+        {"steps", t->steps.load()},
+        {"exec_us", {{"min", us(x.count ? x.min_ns : 0)}, {"mean", x.mean_ns() * 1e-3}, {"p50", us(x.p50_ns())},
+                     {"p99", us(x.p99_ns())}, {"max", us(x.count ? x.max_ns : 0)}}},
+        {"wakeup_latency_us", {{"p99", us(w.p99_ns())}, {"max", us(w.count ? w.max_ns : 0)}}},
+        {"late_wakeups", f.deadline.late_wakeups},
+        {"overruns", f.deadline.overruns},
+        {"skipped_periods", f.deadline.skipped_periods},
+        {"allocations_after_start", t->audit.allocations()},
+        {"allocations_counted", t->audit.counting()},
+    };
   }
-  std::fprintf(j, "  },\n");
-  if (have_fs) {
-    std::fprintf(j, "  \"filter_rejections\": {");
-    bool first = true;
+  FilterStatus fs;
+  if (channels_.filter_status.try_read(fs)) {
+    nlohmann::json& rejections = j["filter_rejections"] = nlohmann::json::object();
     for (std::size_t r = 0; r < fs.rejections.count.size(); ++r) {
-      if (fs.rejections.count[r] == 0) continue;
-      std::fprintf(j, "%s\"%s\": %llu", first ? "" : ", ", estimation::rejection_name(estimation::Rejection(r)),
-                   static_cast<unsigned long long>(fs.rejections.count[r]));
-      first = false;
+      if (fs.rejections.count[r] != 0) rejections[estimation::rejection_name(estimation::Rejection(r))] = fs.rejections.count[r];
     }
-    std::fprintf(j, "},\n");
-    std::fprintf(j, "  \"filter\": {\"cycles\": %llu, \"clones\": %llu, \"delta_pose_updates\": %llu, \"baro_updates\": %llu, \"rejections\": %llu, \"max_slots_now\": %d},\n",
-                 static_cast<unsigned long long>(fs.cycles), static_cast<unsigned long long>(fs.counters.clones_taken),
-                 static_cast<unsigned long long>(fs.counters.delta_pose_updates),
-                 static_cast<unsigned long long>(fs.counters.baro_updates),
-                 static_cast<unsigned long long>(fs.rejections_total), fs.slot_count);
+    j["filter"] = {{"cycles", fs.cycles},
+                   {"clones", fs.counters.clones_taken},
+                   {"delta_pose_updates", fs.counters.delta_pose_updates},
+                   {"baro_updates", fs.counters.baro_updates},
+                   {"rejections", fs.rejections_total},
+                   {"max_slots_now", fs.slot_count}};
   }
-  if (have_ls) {
-    std::fprintf(j, "  \"link\": {\"delta_poses_received\": %llu, \"delta_poses_accepted\": %llu, \"rejected\": %llu, \"companion_losses\": %llu},\n",
-                 static_cast<unsigned long long>(ls.counters.delta_poses_received),
-                 static_cast<unsigned long long>(ls.counters.delta_poses_accepted),
-                 static_cast<unsigned long long>(ls.counters.rejections.total()),
-                 static_cast<unsigned long long>(ls.companion.losses));
+  LinkStatus ls;
+  if (link_.status().try_read(ls)) {
+    j["link"] = {{"delta_poses_received", ls.counters.delta_poses_received},
+                 {"delta_poses_accepted", ls.counters.delta_poses_accepted},
+                 {"rejected", ls.counters.rejections.total()},
+                 {"companion_losses", ls.companion.losses}};
   }
-  std::fprintf(j, "%s", extra_json.c_str());
-  std::fprintf(j, "  \"estimate_error\": {\"samples\": %llu, \"rms_position_m\": %.4f, \"max_position_m\": %.4f, \"rms_velocity_mps\": %.4f, \"rms_yaw_rad\": %.5f}\n}\n",
-               static_cast<unsigned long long>(error_samples_), rms_p, max_p_, rms_v, rms_yaw);
-  std::fclose(j);
-  return true;
+  j["estimate_error"] = {{"samples", error_samples_}, {"rms_position_m", rms_p}, {"max_position_m", max_p_},
+                         {"rms_velocity_mps", rms_v}, {"rms_yaw_rad", rms_yaw}};
+  return j;
 }
 
 }  // namespace navbox::app

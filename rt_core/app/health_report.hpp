@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "rt_core/app/link_task.hpp"
 #include "rt_core/app/rt_channels.hpp"
 #include "rt_core/app/task_stats.hpp"
@@ -40,10 +42,10 @@ class HealthReporter {
   /// Accumulate the error statistics (call at the health rate or faster).
   void sample_error();
 
-  /// The final report: a table on `out`, and JSON into json_file if not empty.
-  /// Returns false if the JSON file could not be written.
-  bool print_final(std::FILE* out, const std::string& json_file, const std::string& board_name,
-                   double wall_s, const std::string& extra_json) const;
+  /// The final report as a table on `out`.
+  void print_final(std::FILE* out) const;
+  /// The final report's members: board, wall time, threads, filter, link, estimate error.
+  [[nodiscard]] nlohmann::json report_json(const std::string& board_name, double wall_s) const;
 
  private:
   std::vector<TaskStats*> tasks_;

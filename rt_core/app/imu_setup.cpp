@@ -62,14 +62,4 @@ std::string rejection_summary(const drivers::ImuDriver& imu) {
   return out.empty() ? "none" : out;
 }
 
-std::string rejections_json(const drivers::ImuDriver& imu) {
-  std::array<drivers::ImuRejectionCount, drivers::kMaxImuRejectionReasons> counts{};
-  const std::size_t n = imu.rejection_counts(counts);
-  std::string out;
-  for (std::size_t i = 0; i < n; ++i) {
-    out += (i ? ", \"" : "\"") + std::string(counts[i].reason) + "\": " + std::to_string(counts[i].count);
-  }
-  return out;
-}
-
 }  // namespace navbox::app

@@ -23,7 +23,5 @@ struct ImuStart {
 /// The driver's rejections that happened, in words: "stale 49, diagnostic 3",
 /// or "none". Not RT (after the imu thread has stopped).
 [[nodiscard]] std::string rejection_summary(const drivers::ImuDriver& imu);
-/// Every rejection counter as JSON members: `"stale": 49, "checksum": 0, ...`.
-[[nodiscard]] std::string rejections_json(const drivers::ImuDriver& imu);
 
 }  // namespace navbox::app

@@ -59,7 +59,7 @@ struct FusionHealthSample {
   bool filter_healthy = true;        ///< the filter's own flag (initialized, no numerical failure)
   bool airborne = false;             ///< delta poses are expected (taking off, flying, landing)
   /// The odometry source is alive (navbox-rt: the VO writer's DDS liveliness,
-  /// lease 200 ms, rt_core/link/QOS.md); false: the VO process is gone.
+  /// lease 200 ms, messages/QOS.md); false: the VO process is gone.
   bool odometry_alive = true;
   bool autopilot_link_lost = false;  ///< drivers::LinkState::kLost
 };

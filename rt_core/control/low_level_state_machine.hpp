@@ -54,7 +54,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "rt_core/common/fixed_ring.hpp"
+#include "hal/common/fixed_ring.hpp"
 #include "rt_core/control/flight_state.hpp"
 
 namespace navbox::control {

@@ -1,5 +1,6 @@
-// The inputs of the LR-INS: what the drivers (IMU, trigger capture) and the
-// companion (visual odometry, landmark detector) hand to the filter. Plain
+// The inputs of the LR-INS: what the drivers (IMU, trigger capture; their
+// samples are hal vocabulary) and the companion (visual odometry, landmark
+// detector) hand to the filter. Plain
 // fixed-size structs: they cross the SPSC queues of the RT process unchanged.
 // All values are in SI units and double precision; the filter converts to its
 // own scalar type. Times are nanoseconds of the shared monotonic time base.
@@ -10,21 +11,13 @@
 #include <array>
 #include <cstdint>
 
+#include "hal/interfaces/imu_sample.hpp"
+#include "hal/interfaces/trigger_event.hpp"
+
 namespace navbox::estimation {
 
-/// One IMU sample, as measured (noise and biases included).
-struct ImuSample {
-  std::int64_t t_ns = 0;
-  Eigen::Vector3d omega_body_radps = Eigen::Vector3d::Zero();  ///< angular rate of B w.r.t. E, in B
-  Eigen::Vector3d f_body_mps2 = Eigen::Vector3d::Zero();       ///< specific force, in B
-};
-
-/// A camera hardware trigger captured on a GPIO line: the start of an exposure.
-struct TriggerEvent {
-  std::uint32_t line = 0;   ///< trigger line (one per camera or camera pair)
-  std::uint64_t seq = 0;    ///< sequence number on that line, strictly increasing
-  std::int64_t t_ns = 0;    ///< kernel timestamp of the edge
-};
+using ImuSample = hal::ImuSample;
+using TriggerEvent = hal::TriggerEvent;
 
 /// Barometric height above the height datum of the initial navigation frame.
 struct BaroSample {

@@ -26,7 +26,7 @@
 #include <optional>
 #include <variant>
 
-#include "rt_core/common/fixed_ring.hpp"
+#include "hal/common/fixed_ring.hpp"
 #include "rt_core/estimation/error_model.hpp"
 #include "rt_core/estimation/inputs.hpp"
 #include "rt_core/estimation/measurement_models.hpp"

@@ -16,7 +16,7 @@
 
 #include <cstdint>
 
-#include "rt_core/common/fixed_ring.hpp"
+#include "hal/common/fixed_ring.hpp"
 #include "rt_core/estimation/inputs.hpp"
 #include "rt_core/estimation/strapdown.hpp"
 

@@ -1,6 +1,6 @@
 #include "rt_core/link/dds_link.hpp"
 
-#include "rt_core/link/topics.hpp"
+#include "messages/topics.hpp"
 
 namespace navbox::link {
 

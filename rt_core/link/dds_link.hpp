@@ -17,11 +17,11 @@
 #include <string>
 
 #include "hal/interfaces/status.hpp"
-#include "rt_core/link/dds_participant.hpp"
-#include "rt_core/link/link_qos.hpp"
+#include "messages/dds_participant.hpp"
+#include "messages/link_qos.hpp"
 #include "rt_core/link/link_rings.hpp"
-#include "rt_core/link/msg_conversions.hpp"
-#include "rt_core/link/sample_validation.hpp"
+#include "messages/msg_conversions.hpp"
+#include "messages/sample_validation.hpp"
 
 namespace navbox::link {
 

@@ -7,7 +7,7 @@
 
 #include "rt_core/estimation/inputs.hpp"
 #include "rt_core/executive/spsc_ring.hpp"
-#include "rt_core/link/out_samples.hpp"
+#include "messages/out_samples.hpp"
 
 namespace navbox::link {
 

@@ -18,7 +18,7 @@
 
 #include "rt_core/math/ud_covariance.hpp"
 #include "rt_core/math/vector_update.hpp"
-#include "tests/reference/dense_covariance.hpp"
+#include "sim/scenarios/dense_covariance.hpp"
 #include "tests/unit/math/random_predictions.hpp"
 
 namespace {

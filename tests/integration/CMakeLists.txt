@@ -11,7 +11,7 @@ target_link_libraries(navbox-test-dds-link PRIVATE
   navbox_link navbox_vo_sim navbox_sim_world navbox_alloc_counter GTest::gtest_main)
 target_compile_definitions(navbox-test-dds-link PRIVATE
   NAVBOX_VO_EXE="$<TARGET_FILE:navbox-vo>"
-  NAVBOX_LINK_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/rt_core/link/cyclonedds-loopback.xml")
+  NAVBOX_LINK_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/messages/cyclonedds-loopback.xml")
 add_dependencies(navbox-test-dds-link navbox-vo)
 navbox_target_defaults(navbox-test-dds-link)
 gtest_discover_tests(navbox-test-dds-link DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30)

@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "rt_core/link/dds_link.hpp"
-#include "rt_core/link/loopback_config.hpp"
-#include "rt_core/link/topics.hpp"
+#include "messages/loopback_config.hpp"
+#include "messages/topics.hpp"
 #include "tests/integration/link_test_samples.hpp"
 
 namespace navbox::link::test {

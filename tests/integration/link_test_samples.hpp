@@ -11,8 +11,8 @@
 #include <string>
 
 #include "rt_core/estimation/inputs.hpp"
-#include "rt_core/link/loopback_config.hpp"
-#include "rt_core/link/out_samples.hpp"
+#include "messages/loopback_config.hpp"
+#include "messages/out_samples.hpp"
 
 namespace navbox::link::test {
 

@@ -6,10 +6,10 @@
 #include <cstring>
 #include <limits>
 
-#include "rt_core/link/msg_conversions.hpp"
-#include "rt_core/link/sample_validation.hpp"
+#include "messages/msg_conversions.hpp"
+#include "messages/sample_validation.hpp"
 #include "tests/integration/link_test_samples.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::link {
 namespace {
@@ -213,7 +213,7 @@ TEST_F(DdsLinkValidation, CheckAndConversionDoNotAllocate) {
   bad.covariance[3 * 6 + 3] = -1.0;
   std::size_t rejected = 0;
   estimation::DeltaPose out;
-  const navbox::test::AllocationScope scope;
+  const navbox::executive::AllocationScope scope;
   for (int i = 0; i < 100; ++i) {
     if (!check(good_, options_)) out = from_msg(good_);
     if (check(bad, options_)) ++rejected;

@@ -5,7 +5,7 @@
 #include "companion/vo/sim_vo_source.hpp"
 #include "companion/vo/trigger_pose_pairing.hpp"
 #include "companion/vo/vo_options.hpp"
-#include "hal/mock/world/camera_geometry.hpp"
+#include "sim/world/camera_geometry.hpp"
 #include "tests/integration/link_test_samples.hpp"
 
 namespace navbox::vo {

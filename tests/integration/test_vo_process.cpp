@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hal/mock/world/camera_geometry.hpp"
+#include "sim/world/camera_geometry.hpp"
 #include "rt_core/math/rotation.hpp"
 #include "tests/integration/link_test_fixture.hpp"
 

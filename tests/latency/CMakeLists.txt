@@ -1,26 +1,5 @@
-# navbox-latency: cyclictest-compatible wake-up latency of navbox's own RT
-# thread machinery (hal/linux PosixRtThread + rt_core/executive PeriodicTimer
-# and DeadlineMonitor), with the thesis load, an LR-INS load thread and a
-# Fig. 6 style histogram plot. compare_cyclictest.sh runs it beside cyclictest.
-
-# The tool's testable parts (also linked by navbox-test-executive).
-add_library(navbox_latency_core STATIC
-  latency_options.cpp
-  cyclic_measurement.cpp
-  latency_report.cpp
-  histogram_plot.cpp)
-target_include_directories(navbox_latency_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(navbox_latency_core PUBLIC navbox_rt_core navbox_hal_linux navbox_plot Threads::Threads)
-navbox_target_defaults(navbox_latency_core)
-
-add_executable(navbox-latency
-  main.cpp
-  load_generator.cpp
-  whetstone.cpp
-  filter_load.cpp)
-target_link_libraries(navbox-latency PRIVATE navbox_latency_core navbox_sim_world)
-navbox_target_defaults(navbox-latency)
-
+# navbox-latency keeps working: its options, histogram, JSON and plot, and
+# the comparison script beside cyclictest.
 # Keeps the tool working: 200 cycles at 1 kHz (SCHED_FIFO when granted, else
 # best effort), the histogram, the JSON file and the plot of that histogram.
 add_test(NAME navbox-latency-short
@@ -45,7 +24,7 @@ if(NAVBOX_CYCLICTEST)
       set(flag "--concurrent")
     endif()
     add_test(NAME navbox-latency-compare-${mode}
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cyclictest.sh ${flag} -D 1 --no-load
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tools/latency/compare_cyclictest.sh ${flag} -D 1 --no-load
                      --navbox $<TARGET_FILE:navbox-latency> --out ${CMAKE_CURRENT_BINARY_DIR}/compare-${mode})
     set_tests_properties(navbox-latency-compare-${mode} PROPERTIES
                          PASS_REGULAR_EXPRESSION "ratio navbox/cyclictest [0-9]" TIMEOUT 60)

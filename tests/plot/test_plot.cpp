@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "plot/axis_ticks.hpp"
-#include "plot/bitmap_font.hpp"
-#include "plot/decimate.hpp"
-#include "plot/plot.hpp"
-#include "plot/png_writer.hpp"
+#include "sim/plot/axis_ticks.hpp"
+#include "sim/plot/bitmap_font.hpp"
+#include "sim/plot/decimate.hpp"
+#include "sim/plot/plot.hpp"
+#include "sim/plot/png_writer.hpp"
 
 namespace navbox::plot {
 namespace {

@@ -9,10 +9,12 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace navbox::rt_test {
 
@@ -89,11 +91,17 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
-/// The first number after "key": in a JSON text; -1 if there is none.
-inline double number_after(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": *(-?[0-9.eE+-]+)");
-  std::smatch m;
-  return std::regex_search(json, m, re) ? std::stod(m[1]) : -1.0;
+/// The JSON report in `path`: an object, or null (after a test failure) when
+/// the file is missing or not JSON. Read members with .at(), which throws (and
+/// fails the test) when a key is missing.
+inline nlohmann::json read_report(const std::string& path) {
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    ADD_FAILURE() << path << ": not a JSON report (" << e.what() << "): " << text.substr(0, 200);
+    return nullptr;
+  }
 }
 
 }  // namespace navbox::rt_test

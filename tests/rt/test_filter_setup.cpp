@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "hal/mock/world/filter_imu_noise.hpp"
+#include "sim/world/filter_imu_noise.hpp"
 #include "rt_core/app/filter_setup.hpp"
 
 namespace {

@@ -1,6 +1,7 @@
 // navbox-rt on the pc-sim board as its users run it: a real navbox-vo
-// process (--source sim) and navbox-rt talking over real Cyclone DDS on
-// loopback, navbox-rt with the counting allocator. After >= 10 s of the
+// process (--source sim) and navbox-rt-sim (navbox-rt's process on the
+// simulated hardware, counting the RT threads' allocations) talking over real
+// Cyclone DDS on loopback. After >= 10 s of the
 // thesis flight in real time: zero heap allocations in every RT thread after
 // start-up, delta poses from the other process reached the filter and were
 // used, and the estimate stayed with the truth.
@@ -11,7 +12,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <thread>
 #include <string>
 #include <utility>
@@ -25,16 +25,33 @@ using namespace navbox::rt_test;
 
 TEST(NavboxRt, RefusesABadBoardWithItsErrors) {
   const std::string err = ::testing::TempDir() + "/navbox_rt_bad_board.txt";
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", "/nonexistent/board"}, err);
-  EXPECT_EQ(wait_exit(rt), 2);
-  EXPECT_NE(read_file(err).find("/nonexistent/board"), std::string::npos) << read_file(err);
-  const pid_t companion = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/companion-core2duo"}, err);
-  EXPECT_EQ(wait_exit(companion), 2);
-  EXPECT_NE(read_file(err).find("not an RT board"), std::string::npos) << read_file(err);
-  const pid_t elsewhere = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/rpi-cm4"}, err);
+  for (const char* exe : {NAVBOX_RT, NAVBOX_RT_SIM}) {
+    SCOPED_TRACE(exe);
+    const pid_t rt = spawn({exe, "--board", "/nonexistent/board"}, err);
+    EXPECT_EQ(wait_exit(rt), 2);
+    EXPECT_NE(read_file(err).find("/nonexistent/board"), std::string::npos) << read_file(err);
+    const pid_t companion = spawn({exe, "--board", NAVBOX_BOARDS "/companion-core2duo"}, err);
+    EXPECT_EQ(wait_exit(companion), 2);
+    EXPECT_NE(read_file(err).find("not an RT board"), std::string::npos) << read_file(err);
+  }
+  const pid_t elsewhere = spawn({NAVBOX_RT, "--board", NAVBOX_BOARDS "/rpi-cm4"}, err);
   EXPECT_EQ(wait_exit(elsewhere), 2);
   EXPECT_NE(read_file(err).find("SPI device /dev/spidev4.0 does not exist"), std::string::npos) << read_file(err);
   EXPECT_NE(read_file(err).find("board 'rpi-cm4' does not fit this machine"), std::string::npos) << read_file(err);
+}
+
+// Each build flies only its own kind of board, and says which one to run.
+TEST(NavboxRt, TheRealBuildRefusesTheSimulatedBoardAndTheSimulationBuildARealOne) {
+  const std::string err = ::testing::TempDir() + "/navbox_rt_wrong_build.txt";
+  const pid_t real = spawn({NAVBOX_RT, "--board", NAVBOX_BOARDS "/pc-sim", "--best-effort", "--quiet"}, err);
+  EXPECT_EQ(wait_exit(real), 2);
+  EXPECT_NE(read_file(err).find("run it with navbox-rt-sim"), std::string::npos) << read_file(err);
+  const pid_t mission = spawn({NAVBOX_RT, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "square"}, err);
+  EXPECT_EQ(wait_exit(mission), 2) << "navbox-rt has no simulated missions";
+  EXPECT_NE(read_file(err).find("--mission"), std::string::npos) << read_file(err);
+  const pid_t unknown = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "loop"}, err);
+  EXPECT_EQ(wait_exit(unknown), 2);
+  EXPECT_NE(read_file(err).find("square"), std::string::npos) << "the missions are listed: " << read_file(err);
 }
 
 /// boards/pc-sim with some `key = value` lines replaced (an empty value
@@ -56,46 +73,44 @@ std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<
 }
 
 /// navbox-rt on `board` for 8 s beside navbox-vo (domain 100 + (pid + offset) % 100);
-/// its JSON report, empty if it did not exit cleanly.
-std::string fly_8s_with_vo(const std::string& board, int domain_offset) {
+/// its JSON report, null if it did not exit cleanly.
+nlohmann::json fly_8s_with_vo(const std::string& board, int domain_offset) {
   const std::string domain = std::to_string(100 + (getpid() + domain_offset) % 100);
   const std::string json = board + "/report.json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", board, "--duration", "8",
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", board, "--duration", "8",
                                                         "--domain", domain, "--loopback", "--quiet", "--best-effort",
                                                         "--json", json});
   EXPECT_EQ(run.rt, 0);
-  return run.rt == 0 ? read_file(json) : std::string();
+  return run.rt == 0 ? read_report(json) : nlohmann::json();
 }
 
 /// Every RT thread of the report ran, was counted, and allocated nothing after its start-up.
-void expect_no_rt_allocations(const std::string& report) {
-  const std::regex thread_re("\"(imu|trigger|filter|control|world)\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+), \"allocations_counted\": (true|false)");
-  int threads = 0;
-  for (std::sregex_iterator it(report.begin(), report.end(), thread_re), end; it != end; ++it, ++threads) {
-    const auto& m = *it;
-    SCOPED_TRACE(m[1].str());
-    EXPECT_GT(std::stoull(m[2]), 0u) << "the thread ran";
-    EXPECT_EQ(m[4].str(), "true") << "allocations were counted";
-    EXPECT_EQ(std::stoull(m[3]), 0u) << "heap allocations in an RT thread after start-up";
+void expect_no_rt_allocations(const nlohmann::json& report) {
+  for (const char* name : {"imu", "trigger", "filter", "control", "world"}) {
+    SCOPED_TRACE(name);
+    const nlohmann::json& thread = report.at("threads").at(name);
+    EXPECT_GT(thread.at("steps").get<std::uint64_t>(), 0u) << "the thread ran";
+    EXPECT_TRUE(thread.at("allocations_counted").get<bool>()) << "allocations were counted";
+    EXPECT_EQ(thread.at("allocations_after_start").get<std::uint64_t>(), 0u)
+        << "heap allocations in an RT thread after start-up";
   }
-  EXPECT_EQ(threads, 5);
 }
 
 TEST(NavboxRt, SaysPlainlyWhenRealTimeIsRefusedAndRunsBestEffortOnlyWhenAsked) {
   if (geteuid() != 0) GTEST_SKIP() << "needs root to drop to an unprivileged user";
-  if (!unprivileged_can_execute(NAVBOX_RT_PROBE)) {
-    GTEST_SKIP() << "user nobody cannot reach " << NAVBOX_RT_PROBE << " (a private folder above it)";
+  if (!unprivileged_can_execute(NAVBOX_RT_SIM)) {
+    GTEST_SKIP() << "user nobody cannot reach " << NAVBOX_RT_SIM << " (a private folder above it)";
   }
   const std::string domain = std::to_string(100 + (getpid() + 37) % 100);
   const std::string err = ::testing::TempDir() + "/navbox_rt_refused.txt";
-  const pid_t strict = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "1", "--domain",
+  const pid_t strict = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "1", "--domain",
                               domain, "--loopback", "--quiet"}, err, true);
   EXPECT_EQ(wait_exit(strict), 1) << read_file(err);
   const std::string refused = read_file(err);
   EXPECT_TRUE(refused.find("mlockall") != std::string::npos || refused.find("SCHED_FIFO") != std::string::npos) << refused;
   EXPECT_NE(refused.find("--best-effort"), std::string::npos) << "the message must say how to run anyway";
 
-  const pid_t relaxed = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "1", "--domain",
+  const pid_t relaxed = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "1", "--domain",
                                domain, "--loopback", "--quiet", "--best-effort"}, err, true);
   EXPECT_EQ(wait_exit(relaxed), 0) << read_file(err);
   EXPECT_NE(read_file(err).find("WARNING"), std::string::npos) << read_file(err);
@@ -107,12 +122,12 @@ TEST(NavboxRt, StopsCleanlyOnSigintAndSigterm) {
     const std::string domain = std::to_string(100 + (getpid() + 61 + sig) % 100);
     const std::string json = ::testing::TempDir() + "/navbox_rt_signal.json";
     std::remove(json.c_str());
-    const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--domain", domain, "--loopback",
+    const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--domain", domain, "--loopback",
                             "--quiet", "--best-effort", "--json", json});
     usleep(1'500'000);
     kill(rt, sig);
     EXPECT_EQ(wait_exit(rt), 0);
-    EXPECT_NE(read_file(json).find("\"allocations_after_start\": 0"), std::string::npos) << "the report is written at the stop";
+    expect_no_rt_allocations(read_report(json));  // the report is written at the stop
   }
 }
 
@@ -123,41 +138,41 @@ TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
   const std::string domain = std::to_string(100 + (getpid() + 71) % 100);
   const std::string err = ::testing::TempDir() + "/navbox_rt_flip.txt";
   const std::string json = ::testing::TempDir() + "/navbox_rt_flip.json";
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--from", "11.5", "--duration", "2.5",
+  const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--from", "11.5", "--duration", "2.5",
                           "--domain", domain, "--loopback", "--quiet", "--best-effort", "--json", json}, err);
   ASSERT_EQ(wait_exit(rt), 0) << read_file(err);
-  const std::string report = read_file(json);
-  EXPECT_GT(number_after(report, "samples_rejected"), 100.0) << report;
+  const nlohmann::json report = read_report(json);
+  EXPECT_GT(report.at("imu").at("samples_rejected").get<double>(), 100.0) << report;
   // The chip flags them first: DIAG_STAT overrange, EA set on every word.
-  EXPECT_GT(number_after(report, "diagnostic"), 100.0) << report;
+  EXPECT_GT(report.at("imu").at("rejections").at("diagnostic").get<double>(), 100.0) << report;
   const std::string log = read_file(err);
   EXPECT_NE(log.find("watchdog: imu silent"), std::string::npos) << log;
   EXPECT_NE(log.find("watchdog: imu back"), std::string::npos) << log;
-  EXPECT_NE(report.find("\"allocations_after_start\": 0"), std::string::npos);
+  expect_no_rt_allocations(report);
 }
 
 TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
   const std::string domain = std::to_string(100 + getpid() % 100);
   const std::string json = ::testing::TempDir() + "/navbox_rt_" + domain + ".json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration",
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration",
                                                         "11", "--domain", domain, "--loopback", "--quiet",
                                                         "--best-effort", "--json", json});
   ASSERT_EQ(run.rt, 0);
   EXPECT_EQ(run.vo, 0) << "navbox-vo must exit cleanly on SIGTERM";
 
-  const std::string report = read_file(json);
-  ASSERT_FALSE(report.empty());
+  const nlohmann::json report = read_report(json);
+  ASSERT_TRUE(report.is_object());
   expect_no_rt_allocations(report);
   // The simulated VO's delta poses crossed DDS and the filter used them.
-  EXPECT_GT(number_after(report, "delta_poses_accepted"), 50.0);
-  EXPECT_GT(number_after(report, "delta_pose_updates"), 50.0);
+  EXPECT_GT(report.at("link").at("delta_poses_accepted").get<double>(), 50.0);
+  EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 50.0);
   // The ADIS16407's barometer (25 Hz) is fused after its 5 s datum.
-  EXPECT_GT(number_after(report, "baro_updates"), 100.0);
-  EXPECT_EQ(number_after(report, "rejected"), 0.0);
+  EXPECT_GT(report.at("filter").at("baro_updates").get<double>(), 100.0);
+  EXPECT_EQ(report.at("link").at("rejected").get<double>(), 0.0);
   // With odometry the position error stays at the VO's level (pure inertial
   // drift reaches about 1 m in 10 s with this IMU).
-  EXPECT_GT(number_after(report, "samples"), 50.0);
-  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  EXPECT_GT(report.at("estimate_error").at("samples").get<double>(), 50.0);
+  EXPECT_LT(report.at("estimate_error").at("max_position_m").get<double>(), 0.3);
 }
 
 // The board's [camera] mounts the simulated camera and gives the filter its
@@ -167,12 +182,13 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
   const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "0.05, -0.04, -0.06"},
                                                       {"q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0"}});
-  const std::string report = fly_8s_with_vo(board, 23);
-  ASSERT_FALSE(report.empty());
-  EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
-  EXPECT_EQ(number_after(report, "rejected"), 0.0);
-  EXPECT_EQ(report.find("\"gate_outlier\""), std::string::npos) << "delta poses against the wrong extrinsics fail the gate";
-  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  const nlohmann::json report = fly_8s_with_vo(board, 23);
+  ASSERT_TRUE(report.is_object());
+  EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 30.0);
+  EXPECT_EQ(report.at("link").at("rejected").get<double>(), 0.0);
+  EXPECT_FALSE(report.at("filter_rejections").contains("gate_outlier"))
+      << "delta poses against the wrong extrinsics fail the gate";
+  EXPECT_LT(report.at("estimate_error").at("max_position_m").get<double>(), 0.3);
   std::filesystem::remove_all(std::filesystem::path(board).parent_path());
 }
 
@@ -184,52 +200,48 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
                                                          {"sample_clock", "internal"},
                                                          {"spi_speed_hz", "1000000"},
                                                          {"baro_sigma_m", ""}});
-  const std::string report = fly_8s_with_vo(board, 41);
-  ASSERT_FALSE(report.empty());
+  const nlohmann::json report = fly_8s_with_vo(board, 41);
+  ASSERT_TRUE(report.is_object());
   expect_no_rt_allocations(report);
-  EXPECT_GT(number_after(report, "samples_ok"), 7000.0);
-  EXPECT_NE(report.find("\"part\": \"ADIS16470\""), std::string::npos);
+  const nlohmann::json& imu = report.at("imu");
+  EXPECT_GT(imu.at("samples_ok").get<double>(), 7000.0);
+  EXPECT_EQ(imu.at("part"), "ADIS16470");
   // A world tick that ran late (best effort on a shared host) leaves a data-ready
   // edge without a new sample: DATA_CNTR unchanged, rejected as stale. Nothing else.
   // Beyond 5 % of the samples, each must be explained by a world period the host
   // made it skip or overrun (a loaded CI machine).
-  const double rejected = number_after(report, "samples_rejected");
-  const auto world_at = report.find("\"world\": {");
-  ASSERT_NE(world_at, std::string::npos);
-  const std::string world = report.substr(world_at);
-  const double world_late = number_after(world, "overruns") + number_after(world, "skipped_periods");
-  EXPECT_LT(rejected, 0.05 * number_after(report, "samples_ok") + world_late);
-  EXPECT_EQ(number_after(report, "stale"), rejected) << report.substr(report.find("\"imu\""), 400);
-  EXPECT_EQ(number_after(report, "checksum"), 0.0);
-  EXPECT_EQ(number_after(report, "baro_updates"), 0.0) << "the ADIS16470 has no barometer";
-  EXPECT_GT(number_after(report, "delta_pose_updates"), 30.0);
-  EXPECT_EQ(number_after(report, "rejected"), 0.0);
-  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  const double rejected = imu.at("samples_rejected").get<double>();
+  const nlohmann::json& world = report.at("threads").at("world");
+  const double world_late = world.at("overruns").get<double>() + world.at("skipped_periods").get<double>();
+  EXPECT_LT(rejected, 0.05 * imu.at("samples_ok").get<double>() + world_late);
+  EXPECT_EQ(imu.at("rejections").at("stale").get<double>(), rejected) << imu;
+  EXPECT_EQ(imu.at("rejections").at("checksum").get<double>(), 0.0);
+  EXPECT_EQ(report.at("filter").at("baro_updates").get<double>(), 0.0) << "the ADIS16470 has no barometer";
+  EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 30.0);
+  EXPECT_EQ(report.at("link").at("rejected").get<double>(), 0.0);
+  EXPECT_LT(report.at("estimate_error").at("max_position_m").get<double>(), 0.3);
   std::filesystem::remove_all(std::filesystem::path(board).parent_path());
 }
 
 TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
   const std::string domain = std::to_string(100 + (getpid() + 7) % 100);
   const std::string json = ::testing::TempDir() + "/navbox_rt_hop_" + domain + ".json";
-  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission",
+  const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--mission",
                                                         "hop", "--domain", domain, "--loopback", "--quiet",
                                                         "--best-effort", "--json", json});
   ASSERT_EQ(run.rt, 0);
-  const std::string report = read_file(json);
-  ASSERT_FALSE(report.empty());
-  EXPECT_NE(report.find("\"complete\": true"), std::string::npos) << report;
-  EXPECT_NE(report.find("\"states\": [\"preparation\", \"powered_off\", \"landed\", \"taking_off\", \"flying\", "
-                        "\"landing\", \"landed\", \"powered_off\"]"),
-            std::string::npos)
-      << report;
-  EXPECT_LE(number_after(report, "tracking_rms_m"), 0.10);
-  EXPECT_LE(number_after(report, "touchdown_speed_mps"), 1.0);
+  const nlohmann::json report = read_report(json);
+  ASSERT_TRUE(report.is_object());
+  const nlohmann::json& flight = report.at("flight");
+  EXPECT_TRUE(flight.at("complete").get<bool>()) << flight;
+  EXPECT_EQ(flight.at("states"), nlohmann::json({"preparation", "powered_off", "landed", "taking_off", "flying",
+                                                  "landing", "landed", "powered_off"}));
+  EXPECT_LE(flight.at("tracking_rms_m").get<double>(), 0.10);
+  EXPECT_LE(flight.at("touchdown_speed_mps").get<double>(), 1.0);
   // The control thread flies through the whole mission without a heap allocation.
-  const std::regex control_re("\"control\": \\{\"steps\": ([0-9]+).*?\"allocations_after_start\": ([0-9]+)");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(report, m, control_re));
-  EXPECT_GT(std::stoull(m[1]), 1000u);
-  EXPECT_EQ(std::stoull(m[2]), 0u);
+  const nlohmann::json& control = report.at("threads").at("control");
+  EXPECT_GT(control.at("steps").get<std::uint64_t>(), 1000u);
+  EXPECT_EQ(control.at("allocations_after_start").get<std::uint64_t>(), 0u);
 }
 
 TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
@@ -238,7 +250,7 @@ TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
   const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
   ASSERT_GT(vo, 0);
   const std::string log = ::testing::TempDir() + "/navbox_rt_kill_" + domain + ".log";
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
+  const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--mission", "hop", "--domain", domain,
                           "--loopback", "--quiet", "--best-effort", "--json", json},
                          log);
   ASSERT_GT(rt, 0);
@@ -253,11 +265,15 @@ TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
   (void)wait_exit(vo);
   const int rt_exit = wait_exit(rt);
   ASSERT_EQ(rt_exit, 0);
-  const std::string report = read_file(json);
-  ASSERT_FALSE(report.empty());
-  EXPECT_NE(report.find("\"failure\": \"odometry_lost\""), std::string::npos) << report;
-  EXPECT_NE(report.find("\"emergency_landing\", \"powered_off\"]"), std::string::npos) << report;
-  EXPECT_LE(number_after(report, "touchdown_speed_mps"), 1.0);
+  const nlohmann::json report = read_report(json);
+  ASSERT_TRUE(report.is_object());
+  const nlohmann::json& flight = report.at("flight");
+  EXPECT_EQ(flight.at("failure"), "odometry_lost") << flight;
+  const nlohmann::json& states = flight.at("states");
+  ASSERT_GE(states.size(), 2u) << flight;
+  EXPECT_EQ(states[states.size() - 2], "emergency_landing") << flight;
+  EXPECT_EQ(states.back(), "powered_off") << flight;
+  EXPECT_LE(flight.at("touchdown_speed_mps").get<double>(), 1.0);
 }
 
 }  // namespace

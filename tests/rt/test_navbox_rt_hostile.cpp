@@ -11,14 +11,13 @@
 
 #include <chrono>
 #include <limits>
-#include <regex>
 #include <thread>
 #include <vector>
 
-#include "rt_core/link/dds_participant.hpp"
-#include "rt_core/link/loopback_config.hpp"
-#include "rt_core/link/msg_conversions.hpp"
-#include "rt_core/link/topics.hpp"
+#include "messages/dds_participant.hpp"
+#include "messages/loopback_config.hpp"
+#include "messages/msg_conversions.hpp"
+#include "messages/topics.hpp"
 #include "tests/integration/link_test_samples.hpp"
 #include "tests/rt/process_helpers.hpp"
 
@@ -45,7 +44,7 @@ TEST(NavboxRtHostile, MalformedAndUnknownDeltaPosesAreCountedAndTheRtThreadsGoOn
   const std::string d = std::to_string(domain);
   const std::string json = ::testing::TempDir() + "/navbox_rt_hostile_" + d + ".json";
   const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", d, "--loopback", "--f", "14.6"});
-  const pid_t rt = spawn({NAVBOX_RT_PROBE, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "10", "--domain", d,
+  const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "10", "--domain", d,
                           "--loopback", "--quiet", "--best-effort", "--json", json});
   ASSERT_GT(vo, 0);
   ASSERT_GT(rt, 0);
@@ -75,22 +74,22 @@ TEST(NavboxRtHostile, MalformedAndUnknownDeltaPosesAreCountedAndTheRtThreadsGoOn
   ASSERT_EQ(wait_exit(rt), 0);
   kill(vo, SIGTERM);
   wait_exit(vo);
-  const std::string report = read_file(json);
-  ASSERT_FALSE(report.empty());
+  const nlohmann::json report = read_report(json);
+  ASSERT_TRUE(report.is_object());
   // Malformed samples: the link's counted rejections (6 per batch).
-  EXPECT_GE(number_after(report, "rejected"), 6.0 * 70);
+  EXPECT_GE(report.at("link").at("rejected").get<double>(), 6.0 * 70);
   // Well-formed samples with unknown trigger ids: refused by the filter, counted.
-  const std::regex unknown_re("\"filter_rejections\": \\{[^}]*trigger[^}]*\\}");
-  EXPECT_TRUE(std::regex_search(report, unknown_re)) << report;
-  // The RT threads went on: no allocation, the real VO still used, the estimate still right.
-  const std::regex alloc_re("\"allocations_after_start\": ([0-9]+)");
-  int threads = 0;
-  for (std::sregex_iterator it(report.begin(), report.end(), alloc_re), end; it != end; ++it, ++threads) {
-    EXPECT_EQ(std::stoull((*it)[1]), 0u);
+  bool trigger_refusal = false;
+  for (const auto& [reason, count] : report.at("filter_rejections").items()) {
+    if (reason.find("trigger") != std::string::npos && count.get<double>() > 0) trigger_refusal = true;
   }
-  EXPECT_EQ(threads, 5);
-  EXPECT_GT(number_after(report, "delta_pose_updates"), 50.0);
-  EXPECT_LT(number_after(report, "max_position_m"), 0.3);
+  EXPECT_TRUE(trigger_refusal) << report.at("filter_rejections");
+  // The RT threads went on: no allocation, the real VO still used, the estimate still right.
+  for (const char* name : {"imu", "trigger", "filter", "control", "world"}) {
+    EXPECT_EQ(report.at("threads").at(name).at("allocations_after_start").get<std::uint64_t>(), 0u) << name;
+  }
+  EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 50.0);
+  EXPECT_LT(report.at("estimate_error").at("max_position_m").get<double>(), 0.3);
 }
 
 }  // namespace

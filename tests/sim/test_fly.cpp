@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tests/sim/closed_loop_flight.hpp"
+#include "sim/scenarios/closed_loop_flight.hpp"
 
 namespace navbox::sim {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <vector>
 
-#include "tests/sim/flight_scenario.hpp"
-#include "tests/sim/hourly_trend.hpp"
-#include "tests/sim/landmark_scenario.hpp"
-#include "tests/sim/leg_peaks.hpp"
+#include "sim/scenarios/flight_scenario.hpp"
+#include "sim/scenarios/hourly_trend.hpp"
+#include "sim/scenarios/landmark_scenario.hpp"
+#include "sim/scenarios/leg_peaks.hpp"
 
 namespace navbox::sim {
 namespace {

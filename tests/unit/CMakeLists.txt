@@ -1,15 +1,6 @@
 # Unit tests (GoogleTest). Added by tests/CMakeLists.txt; tests/unit/world has
 # its own CMakeLists.txt, added there separately.
 
-# Counting global operator new/delete (see alloc_counter.hpp). An OBJECT
-# library, so that every executable linking it gets the replacement even when
-# it does not reference a symbol of it; reusable by any "no allocation" test.
-add_library(navbox_alloc_counter OBJECT alloc_counter.cpp)
-target_link_libraries(navbox_alloc_counter PUBLIC navbox_rt_core)
-if(COMMAND navbox_target_defaults)
-  navbox_target_defaults(navbox_alloc_counter)
-endif()
-
 # navbox_unit_test(<name> <sources>...): a gtest executable linked with the
 # RT core headers and gtest_main, its tests registered one by one in ctest.
 function(navbox_unit_test name)

@@ -18,7 +18,7 @@ inline void eigen_assert_hook(bool ok) {
 
 #include <Eigen/Core>
 
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::test {
 
@@ -35,7 +35,7 @@ class NoAllocScope {
   [[nodiscard]] int eigen_failures() const { return g_eigen_assert_failures - eigen_failures_at_start_; }
 
  private:
-  AllocationScope counter_;
+  executive::AllocationScope counter_;
   int eigen_failures_at_start_;
 };
 

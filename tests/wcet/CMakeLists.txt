@@ -1,25 +1,6 @@
-# navbox-wcet: worst-case execution time report of the LR-INS RT steps at full
-# capacity. Meaningful numbers need a Release build:
-#   cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release && cmake --build build/release --target navbox-wcet
-#   build/release/tests/wcet/navbox-wcet --json wcet.json --markdown wcet.md
-# Added by tests/CMakeLists.txt once this file exists.
-include(CheckIncludeFileCXX)
-check_include_file_cxx(valgrind/callgrind.h NAVBOX_HAVE_CALLGRIND_H)
-
-add_executable(navbox-wcet
-  main.cpp
-  measurement_env.cpp
-  callgrind_probe.cpp
-  wcet_report.cpp)
-target_link_libraries(navbox-wcet PRIVATE navbox_rt_core navbox_sim_world navbox_alloc_counter)
-target_compile_definitions(navbox-wcet PRIVATE NAVBOX_WCET_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-if(NAVBOX_HAVE_CALLGRIND_H)
-  target_compile_definitions(navbox-wcet PRIVATE NAVBOX_WCET_HAVE_CALLGRIND=1)
-endif()
-navbox_target_defaults(navbox-wcet)
-
-# Unit tests of the tool's own parts (rig, steps, statistics, A8 estimate).
-add_executable(navbox-test-wcet test_wcet.cpp callgrind_probe.cpp wcet_report.cpp)
+# navbox-wcet's own parts (rig, steps, statistics, A8 estimate) and a smoke run.
+add_executable(navbox-test-wcet test_wcet.cpp
+  ${PROJECT_SOURCE_DIR}/tools/wcet/callgrind_probe.cpp ${PROJECT_SOURCE_DIR}/tools/wcet/wcet_report.cpp)
 target_link_libraries(navbox-test-wcet PRIVATE navbox_rt_core navbox_sim_world navbox_alloc_counter GTest::gtest_main)
 if(NAVBOX_HAVE_CALLGRIND_H)
   target_compile_definitions(navbox-test-wcet PRIVATE NAVBOX_WCET_HAVE_CALLGRIND=1)

@@ -6,10 +6,10 @@
 
 #include <vector>
 
-#include "tests/unit/alloc_counter.hpp"
-#include "tests/wcet/callgrind_probe.hpp"
-#include "tests/wcet/wcet_report.hpp"
-#include "tests/wcet/wcet_steps.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
+#include "tools/wcet/callgrind_probe.hpp"
+#include "tools/wcet/wcet_report.hpp"
+#include "tools/wcet/wcet_steps.hpp"
 
 namespace navbox::wcet {
 namespace {
@@ -55,7 +55,7 @@ void run_all_steps(int imu_per_cycle) {
       if (k == 2) s->run_on_a_copy();  // --cold-split: leaves the state run() uses as restored
       std::size_t allocations = 0;
       {
-        const test::AllocationScope scope;
+        const executive::AllocationScope scope;
         s->run();
         allocations = scope.allocations();
       }

@@ -36,7 +36,7 @@
 #include <string>
 
 #include "rt_core/control/flight_control.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control::fc_test {
 

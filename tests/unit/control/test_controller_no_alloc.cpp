@@ -17,7 +17,7 @@
 
 #include "rt_core/control/position_controller.hpp"
 #include "rt_core/control/reference_generator.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control {
 namespace {

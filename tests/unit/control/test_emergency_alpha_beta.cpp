@@ -9,7 +9,7 @@
 #include <random>
 
 #include "rt_core/control/alpha_beta_filter.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control {
 namespace {
@@ -178,7 +178,7 @@ TEST(AlphaBetaFilterNoAlloc, PredictAndCorrectDoNotAllocate) {
   AlphaBetaFilter f;
   std::size_t allocations = 0;
   {
-    test::AllocationScope scope;
+    executive::AllocationScope scope;
     for (int k = 0; k < 10000; ++k) {
       f.predict(kControlPeriod_s);
       if (k % 4 == 0) f.correct(k % 400 == 0 ? std::numeric_limits<double>::quiet_NaN() : 1.0);

@@ -15,7 +15,7 @@
 #include <random>
 
 #include "rt_core/control/emergency_descent.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control {
 namespace {
@@ -352,7 +352,7 @@ TEST(EmergencyDescentNoAlloc, UpdateDoesNotAllocate) {
     samples[k] = 20.0 - 0.0035 * (k + 1) + noise(rng);
   std::size_t allocations = 0;
   {
-    test::AllocationScope scope;
+    executive::AllocationScope scope;
     d.start(0.0, 0.5, 20.0);
     for (int k = 1; k <= 4000; ++k) {
       (void)d.update(k * kControlPeriod_s,

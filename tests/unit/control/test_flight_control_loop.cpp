@@ -99,7 +99,7 @@ TEST(FlightControlRealTime, NoAllocationInStepOverAWholeFlight) {
   bool ok = true;
   std::size_t allocations = 0, deallocations = 0;
   {
-    test::AllocationScope scope;
+    executive::AllocationScope scope;
     for (int k = 0; k < 20; ++k) rig.period();
     ok = ok && rig.command(FlightCommand::kFinishPreparation) == Refusal::kNone;
     ok = ok && run_until(FlightState::kLanded, 0.3) == false;  // stays powered off

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "rt_core/control/fusion_monitor.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control {
 namespace {
@@ -362,7 +362,7 @@ TEST(FusionMonitorNoAlloc, CheckDoesNotAllocate) {
   samples[900].estimate.p_nav_m.x() = kNaN;
   std::size_t allocations = 0, failures = 0;
   {
-    test::AllocationScope scope;
+    executive::AllocationScope scope;
     for (const auto& s : samples) failures += monitor.check(s).has_value() ? 1 : 0;
     monitor.reset();
     allocations = scope.allocations();

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "rt_core/control/low_level_state_machine.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::control {
 namespace {
@@ -385,7 +385,7 @@ TEST(StateMachineNoAlloc, CommandsEventsAndLogWrapDoNotAllocate) {
   m.drive_to(S::kPoweredOff);
   std::size_t allocations = 0;
   {
-    test::AllocationScope scope;
+    executive::AllocationScope scope;
     for (int i = 0; i < 100; ++i) {
       m.t_s += 1.0;
       (void)m.sm.request(C::kMotorsOn, m.t_s);

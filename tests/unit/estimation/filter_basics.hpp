@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "rt_core/estimation/lr_ins.hpp"
-#include "tests/reference/dense_covariance.hpp"
+#include "sim/scenarios/dense_covariance.hpp"
 
 namespace navbox::estimation::test {
 

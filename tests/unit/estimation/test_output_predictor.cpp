@@ -6,7 +6,7 @@
 
 #include "rt_core/estimation/lr_ins.hpp"
 #include "rt_core/estimation/output_predictor.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 #include "tests/unit/estimation/filter_fixture.hpp"
 
 namespace navbox::estimation::test {
@@ -108,7 +108,7 @@ TEST(OutputPredictor, RejectsBadSamplesAndCountsStaleSnapshots) {
   EXPECT_FALSE(predictor.add_sample(s));
   EXPECT_EQ(predictor.counters().rejected_samples, 3u);
   s.f_body_mps2 = Vec3(0.0, 0.0, 9.81);
-  const navbox::test::AllocationScope scope;
+  const navbox::executive::AllocationScope scope;
   for (int k = 0; k < 20; ++k) {
     s.t_ns = 2000 + k * 1000;
     EXPECT_TRUE(predictor.add_sample(s));

@@ -13,7 +13,7 @@
 #include "rt_core/estimation/direct_state.hpp"
 #include "rt_core/executive/seqlock.hpp"
 #include "rt_core/executive/spsc_ring.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 // The imu thread's payload: Eigen members are not trivially copyable, but a
 // fixed-size Eigen object is its bytes, so it is opted in.
@@ -228,7 +228,7 @@ TEST(ExecutiveHotPaths, RingAndSeqlockDoNotAllocate) {
   Message m = make_message(1);
   Checked c = make_checked(2);
   bool ok = true;
-  navbox::test::AllocationScope scope;
+  navbox::executive::AllocationScope scope;
   for (int i = 0; i < 100; ++i) {
     ok = ring->try_push(m) && ok;
     ok = ring->try_pop(m) && ok;

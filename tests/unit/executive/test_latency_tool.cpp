@@ -15,7 +15,7 @@
 #include "histogram_plot.hpp"
 #include "latency_options.hpp"
 #include "latency_report.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace {
 
@@ -137,7 +137,7 @@ TEST(LatencyReport, ReadsCyclictestOutputAndRejectsOtherFiles) {
 TEST(LatencyHotPaths, MeasuringLoopDoesNotAllocate) {
   std::atomic<bool> stop{false};
   CyclicMeasurement m({.index = 0, .interval_ns = 100'000, .loops = 50, .histogram_us = 100}, stop);
-  navbox::test::AllocationScope scope;
+  navbox::executive::AllocationScope scope;
   CyclicMeasurement::body(&m);
   const std::size_t allocations = scope.allocations();
   EXPECT_EQ(allocations, 0u);

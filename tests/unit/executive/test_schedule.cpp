@@ -9,7 +9,7 @@
 #include "rt_core/executive/deadline_monitor.hpp"
 #include "rt_core/executive/periodic_timer.hpp"
 #include "rt_core/executive/watchdog.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 #include "tests/unit/executive/fake_clock.hpp"
 
 namespace {
@@ -174,7 +174,7 @@ TEST(ExecutiveHotPaths, TimerAndWatchdogDoNotAllocate) {
   Release r;
   bool ok = true;
   std::size_t events = 0;
-  navbox::test::AllocationScope scope;
+  navbox::executive::AllocationScope scope;
   for (int i = 0; i < 200; ++i) {
     ok = timer->wait_next(r).ok() && ok;
     if (i < 100) dog->heartbeat(id);

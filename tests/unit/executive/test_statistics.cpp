@@ -16,7 +16,7 @@
 #include "rt_core/executive/execution_probe.hpp"
 #include "rt_core/executive/execution_stats.hpp"
 #include "rt_core/executive/log_histogram.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace {
 
@@ -197,7 +197,7 @@ TEST(ExecutiveHotPaths, ProbeAndMonitorDoNotAllocate) {
   auto snap = std::make_unique<ExecutionProbe::Snapshot>();
   auto dsnap = std::make_unique<DeadlineStats>();
   bool ok = true;
-  navbox::test::AllocationScope scope;
+  navbox::executive::AllocationScope scope;
   for (std::int64_t i = 0; i < 200; ++i) {
     probe->begin();
     probe->end();

@@ -22,7 +22,7 @@
 #include "hal/linux/monotonic_deadline.hpp"
 #include "hal/linux/rx_queue_overflow.hpp"
 #include "hal/linux/socket_can.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::hal::linux_port {
 namespace {
@@ -389,7 +389,7 @@ TEST_F(HalLinuxSocketCanPair, SendAndReceiveDoNotAllocate) {
   peer_send(data_frame(0x42, false, 8));
   const CanFrame out = data_frame(0x43, false, 8);
   CanFrame in;
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   const Status r = can_.receive(in, 100'000'000);
   const Status s = can_.send(out, 10'000'000);
   const Status t = can_.receive(in, 0);

@@ -14,7 +14,7 @@
 #include "hal/linux/gpio_v2_edge_input.hpp"
 #include "hal/linux/gpio_v2_line_request.hpp"
 #include "hal/linux/monotonic_deadline.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::hal::linux_port {
 namespace {
@@ -273,7 +273,7 @@ TEST(HalLinuxGpioV2, WaitEdgeDoesNotAllocate) {
   pipe.write_events(
       {make_event(1, GPIO_V2_LINE_EVENT_RISING_EDGE, 3, 1, 1), make_event(2, 9, 3, 2, 2)});
   EdgeEvent e;
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   const Status a = in.wait_edge(100'000'000, e);
   const Status b = in.wait_edge(0, e);
   const Status c = in.wait_edge(0, e);

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "hal/linux/linux_clock.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::hal::linux_port {
 namespace {
@@ -61,7 +61,7 @@ TEST(HalLinuxClock, SignalsDoNotShortenTheSleep) {
 
 TEST(HalLinuxClock, NoAllocation) {
   LinuxClock clock;
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   const std::int64_t t = clock.now_ns();
   const Status s = clock.sleep_until_ns(t + 100'000);
   EXPECT_EQ(scope.allocations(), 0u);

@@ -9,7 +9,7 @@
 
 #include "hal/linux/spidev_device.hpp"
 #include "hal/linux/spidev_transfer.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::hal::linux_port {
 namespace {
@@ -100,7 +100,7 @@ TEST(HalLinuxSpidev, NonSpidevNodeIsUnsupportedAndTransferDoesNotAllocate) {
   // A descriptor configured by its opener: the SPI_IOC_MESSAGE ioctl is issued
   // (and refused by /dev/null).
   dev.adopt_configured_fd(::open("/dev/null", O_RDWR | O_CLOEXEC), SpiConfig{});
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   const Status t = dev.transfer(seg);
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_EQ(t.code, Errc::kUnsupported);

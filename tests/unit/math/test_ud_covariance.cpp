@@ -16,7 +16,7 @@
 #include <type_traits>
 
 #include "rt_core/math/ud_covariance.hpp"
-#include "tests/reference/dense_covariance.hpp"
+#include "sim/scenarios/dense_covariance.hpp"
 #include "tests/unit/math/random_predictions.hpp"
 
 namespace navbox::test {

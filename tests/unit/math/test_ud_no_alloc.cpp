@@ -16,7 +16,7 @@
 
 #include "rt_core/math/ud_covariance.hpp"
 #include "rt_core/math/vector_update.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 #include "tests/unit/math/random_predictions.hpp"
 
 namespace navbox::test {
@@ -28,7 +28,7 @@ constexpr int kMaxNoise = 40;
 TEST(AllocCounter, CountsThisThreadOnly) {
   static int* volatile sink = nullptr;
   {
-    AllocationScope scope;
+    executive::AllocationScope scope;
     sink = new int(3);
     delete sink;
     sink = new int[7];
@@ -47,7 +47,7 @@ TEST(AllocCounter, CountsThisThreadOnly) {
   });
   std::size_t seen = 1;
   {
-    AllocationScope scope;
+    executive::AllocationScope scope;
     go.store(true);
     while (!done.load()) std::this_thread::yield();
     seen = scope.allocations();

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
 #include "vehicle_test_util.hpp"
 
 namespace navbox::sim {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
 #include "vehicle_test_util.hpp"
 
 namespace navbox::sim {

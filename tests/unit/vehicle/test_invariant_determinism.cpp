@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
-#include "hal/mock/world/zoh_propagation.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
+#include "sim/world/zoh_propagation.hpp"
 #include "vehicle_test_util.hpp"
 
 namespace navbox::sim {

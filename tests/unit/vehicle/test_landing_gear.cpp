@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "hal/mock/vehicle/landing_gear.hpp"
+#include "sim/vehicle/landing_gear.hpp"
 
 namespace navbox::sim {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "hal/mock/vehicle/motor_mixer.hpp"
-#include "hal/mock/vehicle/motor_model.hpp"
-#include "hal/mock/vehicle/quadrotor_parameters.hpp"
+#include "sim/vehicle/motor_mixer.hpp"
+#include "sim/vehicle/motor_model.hpp"
+#include "sim/vehicle/quadrotor_parameters.hpp"
 
 namespace navbox::sim {
 namespace {

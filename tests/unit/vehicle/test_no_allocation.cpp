@@ -10,8 +10,8 @@
 #include <cstddef>
 #include <cstdlib>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 #include "vehicle_test_util.hpp"
 
 namespace {
@@ -73,7 +73,7 @@ TEST(NoAllocation, StepThroughEveryPhase) {
   double sink = 0.0;
   std::size_t operator_news = 0, mallocs = 0;
   {
-    navbox::test::AllocationScope news;
+    navbox::executive::AllocationScope news;
     MallocScope malloc_scope;
     for (int k = 0; k < 9'000; ++k) {
       const double t = 1e-3 * k;

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
-#include "hal/mock/vehicle/wind_model.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
+#include "sim/vehicle/wind_model.hpp"
 #include "vehicle_test_util.hpp"
 
 namespace navbox::sim {

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hal/mock/vehicle/simulated_quadrotor.hpp"
-#include "hal/mock/world/gravity.hpp"
+#include "sim/vehicle/simulated_quadrotor.hpp"
+#include "sim/world/gravity.hpp"
 #include "rt_core/control/control_types.hpp"
 
 namespace navbox::sim::test {

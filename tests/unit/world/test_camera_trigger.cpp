@@ -1,8 +1,8 @@
 // Camera trigger: schedule, sequence numbers and exact poses at the trigger instants.
 #include <gtest/gtest.h>
 
-#include "hal/mock/world/camera_trigger.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/camera_trigger.hpp"
+#include "sim/world/thesis_flight.hpp"
 #include "world_test_util.hpp"
 
 namespace navbox::sim {

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "hal/mock/world/baro_model.hpp"
-#include "hal/mock/world/imu_model.hpp"
-#include "hal/mock/world/imu_noise.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/baro_model.hpp"
+#include "sim/world/imu_model.hpp"
+#include "sim/world/imu_noise.hpp"
+#include "sim/world/thesis_flight.hpp"
 
 namespace navbox::sim {
 namespace {

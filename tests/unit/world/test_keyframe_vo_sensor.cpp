@@ -4,9 +4,9 @@
 #include <random>
 #include <vector>
 
-#include "hal/mock/world/camera_trigger.hpp"
-#include "hal/mock/world/keyframe_vo_sensor.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/camera_trigger.hpp"
+#include "sim/world/keyframe_vo_sensor.hpp"
+#include "sim/world/thesis_flight.hpp"
 #include "rt_core/math/rotation.hpp"
 #include "world_test_util.hpp"
 

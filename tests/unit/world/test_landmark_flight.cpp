@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "hal/mock/world/landmark_flight.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/landmark_flight.hpp"
+#include "sim/world/thesis_flight.hpp"
 #include "world_test_util.hpp"
 
 namespace navbox::sim {

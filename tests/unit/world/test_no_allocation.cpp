@@ -9,13 +9,13 @@
 #include <cstdlib>
 #include <new>
 
-#include "hal/mock/world/baro_model.hpp"
-#include "hal/mock/world/camera_trigger.hpp"
-#include "hal/mock/world/imu_model.hpp"
-#include "hal/mock/world/keyframe_vo_sensor.hpp"
-#include "hal/mock/world/landmark_flight.hpp"
-#include "hal/mock/world/prf_sensor.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/baro_model.hpp"
+#include "sim/world/camera_trigger.hpp"
+#include "sim/world/imu_model.hpp"
+#include "sim/world/keyframe_vo_sensor.hpp"
+#include "sim/world/landmark_flight.hpp"
+#include "sim/world/prf_sensor.hpp"
+#include "sim/world/thesis_flight.hpp"
 #include "world_test_util.hpp"
 
 namespace {

@@ -4,9 +4,9 @@
 #include <random>
 #include <vector>
 
-#include "hal/mock/world/camera_trigger.hpp"
-#include "hal/mock/world/landmark_flight.hpp"
-#include "hal/mock/world/prf_sensor.hpp"
+#include "sim/world/camera_trigger.hpp"
+#include "sim/world/landmark_flight.hpp"
+#include "sim/world/prf_sensor.hpp"
 #include "rt_core/math/rotation.hpp"
 #include "world_test_util.hpp"
 

@@ -4,8 +4,8 @@
 #include <array>
 #include <cstring>
 
-#include "hal/mock/world/gravity.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
+#include "sim/world/gravity.hpp"
+#include "sim/world/thesis_flight.hpp"
 #include "world_test_util.hpp"
 
 namespace navbox::sim {

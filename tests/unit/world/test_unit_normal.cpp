@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "hal/mock/world/unit_normal.hpp"
+#include "sim/world/unit_normal.hpp"
 
 namespace navbox::sim {
 namespace {

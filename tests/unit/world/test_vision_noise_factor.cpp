@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "hal/mock/world/vision_noise_factor.hpp"
+#include "sim/world/vision_noise_factor.hpp"
 
 namespace navbox::sim {
 namespace {

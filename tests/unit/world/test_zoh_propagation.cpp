@@ -2,10 +2,10 @@
 // generated truth with its own noise-free IMU signals.
 #include <gtest/gtest.h>
 
-#include "hal/mock/world/gravity.hpp"
-#include "hal/mock/world/landmark_flight.hpp"
-#include "hal/mock/world/thesis_flight.hpp"
-#include "hal/mock/world/zoh_propagation.hpp"
+#include "sim/world/gravity.hpp"
+#include "sim/world/landmark_flight.hpp"
+#include "sim/world/thesis_flight.hpp"
+#include "sim/world/zoh_propagation.hpp"
 #include "world_test_util.hpp"
 
 namespace navbox::sim {

@@ -11,10 +11,10 @@
 #include <random>
 
 #include "drivers/adis16470/adis16470.hpp"
-#include "hal/mock/devices/adis16470/adis16470_model.hpp"
-#include "hal/mock/devices/adis16470/adis16470_register_map.hpp"
-#include "hal/mock/devices/clock/virtual_clock.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "sim/devices/adis16470/adis16470_model.hpp"
+#include "sim/devices/adis16470/adis16470_register_map.hpp"
+#include "hal/mock/clock/virtual_clock.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::test {
 namespace {
@@ -65,10 +65,11 @@ class Adis16470Test : public ::testing::Test {
 
   mock::VirtualClock clock{1'000'000'000};
   sim::Adis16470Model chip{sim::Adis16470Model::Options{.clock = &clock}};
-  drivers::Adis16470 imu{chip, clock, "/dev/spidev4.0"};
+  mock::MockSpiDevice spi{chip};
+  drivers::Adis16470 imu{spi, clock, "/dev/spidev4.0"};
   std::mt19937_64 rng{42};
   std::normal_distribution<double> normal{0.0, 1.0};
-  estimation::ImuSample sample;
+  hal::ImuSample sample;
   drivers::Adis16470SampleInfo info;
 };
 
@@ -383,7 +384,7 @@ TEST_F(Adis16470Test, ThousandReadsAfterConfigureDoNotAllocate) {
   std::size_t allocations = 0;
   const std::uint64_t transfers = chip.counters().transfers;
   {
-    AllocationScope scope;
+    executive::AllocationScope scope;
     for (int i = 0; i < 1000; ++i) {
       feed();
       ok += read() == Adis16470ReadResult::kOk;

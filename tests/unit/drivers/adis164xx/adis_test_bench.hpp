@@ -12,7 +12,7 @@
 
 #include "drivers/adis164xx/adis164xx.hpp"
 #include "hal/interfaces/clock.hpp"
-#include "hal/mock/devices/adis16407/adis16407_model.hpp"
+#include "sim/devices/adis16407/adis16407_model.hpp"
 
 namespace navbox::test {
 
@@ -34,7 +34,7 @@ class VirtualClock final : public hal::Clock {
 /// receives 28 bytes).
 class TamperingSpi final : public hal::SpiDevice {
  public:
-  explicit TamperingSpi(hal::SpiDevice& chip) : chip_(chip) {}
+  explicit TamperingSpi(mock::SpiChip& chip) : chip_(chip) {}
   hal::Status configure(const hal::SpiConfig& c) override { return chip_.configure(c); }
   hal::Status transfer(std::span<const hal::SpiSegment> segments) override {
     const hal::Status s = chip_.transfer(segments);
@@ -56,7 +56,7 @@ class TamperingSpi final : public hal::SpiDevice {
   void reset() { count_ = 0; }
 
  private:
-  hal::SpiDevice& chip_;
+  mock::SpiChip& chip_;
   std::array<int, 14> index_{};
   std::array<std::uint16_t, 14> value_{};
   int count_ = 0;

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "drivers/adis164xx/adis164xx_diag.hpp"
-#include "hal/mock/devices/adis16407/adis16407_register_map.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "sim/devices/adis16407/adis16407_register_map.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 #include "tests/unit/drivers/adis164xx/adis_test_bench.hpp"
 
 namespace navbox::test {
@@ -44,7 +44,7 @@ class Adis164xxTest : public ::testing::Test {
   }
 
   AdisBench b;
-  estimation::ImuSample sample;
+  hal::ImuSample sample;
   drivers::AdisSampleInfo info;
 };
 
@@ -457,7 +457,7 @@ TEST_F(Adis164xxTest, ThousandReadsAfterConfigureDoNotAllocate) {
   int ok = 0;
   std::size_t allocations = 0;
   {
-    AllocationScope scope;
+    executive::AllocationScope scope;
     for (int i = 0; i < 1000; ++i) {
       b.feed();
       ok += read() == AdisReadResult::kOk;

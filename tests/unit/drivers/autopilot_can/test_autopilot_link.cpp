@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "drivers/autopilot_can/autopilot_link.hpp"
-#include "hal/mock/devices/can/mock_can_bus.hpp"
-#include "hal/mock/devices/can/simulated_autopilot.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "hal/mock/can/mock_can_bus.hpp"
+#include "sim/devices/autopilot/simulated_autopilot.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::drivers {
 namespace {
@@ -324,7 +324,7 @@ TEST_F(AutopilotLinkTest, ProtocolVersionMismatchIsLinkLoss) {
 TEST_F(AutopilotLinkTest, TenThousandPollsDoNotAllocate) {
   run(300 * kMs);  // warm-up outside the scope
   std::uint64_t polls = 0;
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   for (int i = 0; i < 10'000; ++i) {
     now_ns += kMs;
     autopilot.step(now_ns);

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <thread>
 
-#include "hal/mock/devices/can/mock_can_bus.hpp"
+#include "hal/mock/can/mock_can_bus.hpp"
 
 namespace navbox::mock {
 namespace {

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "drivers/camera_trigger/camera_trigger_capture.hpp"
-#include "hal/mock/devices/clock/virtual_clock.hpp"
-#include "hal/mock/devices/gpio/mock_gpio_edge_input.hpp"
-#include "hal/mock/world/camera_trigger.hpp"
-#include "tests/unit/alloc_counter.hpp"
+#include "hal/mock/clock/virtual_clock.hpp"
+#include "hal/mock/gpio/mock_gpio_edge_input.hpp"
+#include "sim/world/camera_trigger.hpp"
+#include "rt_core/executive/allocation_counter.hpp"
 
 namespace navbox::drivers {
 namespace {
@@ -55,7 +55,7 @@ struct WorldTrigger {
       .line = 5, .rate_hz = kRateHz, .first_trigger_ns = 20'000'000, .history_capacity = 64}};
   sim::TruthState prev;
   sim::TruthState now;
-  std::optional<estimation::TriggerEvent> tick() {
+  std::optional<hal::TriggerEvent> tick() {
     prev = now;
     now.t_ns += kTickNs;
     (void)clock.set_ns(now.t_ns);
@@ -80,14 +80,14 @@ TEST(CameraTriggerCapture, WorldExposuresBecomeTriggerEvents) {
   WorldTrigger world;
   CameraTriggerCapture capture(kCamera, world.clock);
   ASSERT_EQ(capture.configuration_error(), nullptr);
-  std::vector<estimation::TriggerEvent> truth;
-  std::vector<estimation::TriggerEvent> out;
+  std::vector<hal::TriggerEvent> truth;
+  std::vector<hal::TriggerEvent> out;
   for (int i = 0; i < 10'000; ++i) {  // 10 s
     if (auto ev = world.tick()) {
       truth.push_back(*ev);
       ASSERT_TRUE(gpio.inject_exposure(*ev));
     }
-    estimation::TriggerEvent exposure;
+    hal::TriggerEvent exposure;
     hal::Status st;
     while (true) {
       const CaptureOutcome o = capture.step(gpio, 0, exposure, st);
@@ -113,7 +113,7 @@ TEST(CameraTriggerCapture, WorldExposuresBecomeTriggerEvents) {
 TEST(CameraTriggerCapture, RejectsUnconfiguredLineWrongEdgeAndTimeBackwards) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(kCamera, clock);
-  estimation::TriggerEvent out;
+  hal::TriggerEvent out;
   EXPECT_EQ(capture.classify(edge_at(1'000, 1, Edge::kRising, 9), out), CaptureOutcome::kRejected);
   EXPECT_EQ(capture.rejected(TriggerRejection::kUnconfiguredLine), 1U);
   EXPECT_EQ(capture.classify(edge_at(kPeriodNs, 1), out), CaptureOutcome::kExposure);
@@ -131,7 +131,7 @@ TEST(CameraTriggerCapture, RejectsUnconfiguredLineWrongEdgeAndTimeBackwards) {
 TEST(CameraTriggerCapture, TooSoonAndOffScheduleEdgesAreRejected) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(kCamera, clock);
-  estimation::TriggerEvent out;
+  hal::TriggerEvent out;
   const std::int64_t t0 = 1'000'000'000;
   ASSERT_EQ(capture.classify(edge_at(t0, 1), out), CaptureOutcome::kExposure);
   EXPECT_EQ(capture.classify(edge_at(t0 + kPeriodNs / 2, 2), out), CaptureOutcome::kRejected);
@@ -154,9 +154,9 @@ TEST(CameraTriggerCapture, LostKernelEdgesKeepSeqEqualToExposureCount) {
   MockGpioEdgeInput gpio(request, TimeMode::kVirtual, 4);  // tiny kernel FIFO
   WorldTrigger world;
   CameraTriggerCapture capture(kCamera, world.clock);
-  std::vector<estimation::TriggerEvent> out;
+  std::vector<hal::TriggerEvent> out;
   auto drain = [&] {
-    estimation::TriggerEvent exposure;
+    hal::TriggerEvent exposure;
     hal::Status st;
     for (;;) {
       const CaptureOutcome o = capture.step(gpio, 0, exposure, st);
@@ -195,7 +195,7 @@ TEST(CameraTriggerCapture, LostKernelEdgesKeepSeqEqualToExposureCount) {
 TEST(CameraTriggerCapture, CameraPauseRelocksWithoutSkippingSeq) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(kCamera, clock);
-  estimation::TriggerEvent out;
+  hal::TriggerEvent out;
   std::uint32_t n = 0;
   for (int k = 0; k < 5; ++k) {
     ASSERT_EQ(capture.classify(edge_at(k * kPeriodNs + 1, ++n), out), CaptureOutcome::kExposure);
@@ -212,7 +212,7 @@ TEST(CameraTriggerCapture, CameraPauseRelocksWithoutSkippingSeq) {
 TEST(CameraTriggerCapture, TracksSlowClockDriftBetweenCameraAndBox) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(kCamera, clock);
-  estimation::TriggerEvent out;
+  hal::TriggerEvent out;
   // Camera clock 200 ppm fast; 2000 exposures (3.5 min): 42 ms of drift,
   // four times the acceptance half-window.
   const double period = static_cast<double>(kPeriodNs) * (1.0 - 200e-6);
@@ -233,8 +233,8 @@ TEST(CameraTriggerCapture, TenfoldTriggerStormIsBoundedAndKeepsSeq) {
   CameraTriggerCapture capture(kCamera, world.clock);
   std::mt19937_64 rng(7);
   std::exponential_distribution<double> glitch_gap_s(10.0 * kRateHz);
-  std::vector<estimation::TriggerEvent> truth;
-  std::vector<estimation::TriggerEvent> out;
+  std::vector<hal::TriggerEvent> truth;
+  std::vector<hal::TriggerEvent> out;
   std::int64_t next_glitch_ns = -1;
   std::uint64_t glitches = 0;
   for (int i = 0; i < 20'000; ++i) {  // 20 s
@@ -255,7 +255,7 @@ TEST(CameraTriggerCapture, TenfoldTriggerStormIsBoundedAndKeepsSeq) {
       if (next_glitch_ns < 0) next_glitch_ns = ev->t_ns + kPeriodNs / 7;  // storm after lock
     }
     glitches_until(world.now.t_ns);
-    estimation::TriggerEvent exposure;
+    hal::TriggerEvent exposure;
     hal::Status st;
     for (;;) {
       const CaptureOutcome o = capture.step(gpio, 0, exposure, st);
@@ -264,7 +264,7 @@ TEST(CameraTriggerCapture, TenfoldTriggerStormIsBoundedAndKeepsSeq) {
       if (o == CaptureOutcome::kExposure) out.push_back(exposure);
     }
   }
-  estimation::TriggerEvent last;
+  hal::TriggerEvent last;
   if (capture.flush(world.now.t_ns + kPeriodNs, last)) out.push_back(last);
   ASSERT_EQ(gpio.counters().events_dropped, 0U);
   ASSERT_GT(glitches, 1500U);  // ~95 Hz over ~20 s
@@ -311,13 +311,13 @@ TEST(CameraTriggerCapture, TwoCamerasOnOneRequest) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(cameras, clock);
   ASSERT_EQ(capture.configuration_error(), nullptr);
-  std::vector<estimation::TriggerEvent> line5;
-  std::vector<estimation::TriggerEvent> line6;
+  std::vector<hal::TriggerEvent> line5;
+  std::vector<hal::TriggerEvent> line6;
   for (std::int64_t t = 1'000'000; t <= 1'000'000'000; t += 1'000'000) {
     (void)clock.set_ns(t);
     if (t % 100'000'000 == 0) gpio.inject_glitch(t, 5, 100'000, Edge::kRising);
     if (t % 40'000'000 == 0) gpio.inject_glitch(t, 6, 100'000, Edge::kFalling);
-    estimation::TriggerEvent e;
+    hal::TriggerEvent e;
     hal::Status st;
     for (CaptureOutcome o; (o = capture.step(gpio, 0, e, st)) != CaptureOutcome::kNoEdge;) {
       if (o != CaptureOutcome::kExposure) continue;
@@ -347,7 +347,7 @@ TEST(CameraTriggerCapture, DeviceErrorsAreCounted) {
   mock::VirtualClock clock;
   CameraTriggerCapture capture(kCamera, clock);
   ASSERT_TRUE(gpio.inject_malformed_record());
-  estimation::TriggerEvent exposure;
+  hal::TriggerEvent exposure;
   hal::Status st;
   EXPECT_EQ(capture.step(gpio, 0, exposure, st), CaptureOutcome::kDeviceError);
   EXPECT_EQ(st.code, hal::Errc::kMalformed);
@@ -367,7 +367,7 @@ TEST(CameraTriggerCapture, InvalidConfigurationsAreNamed) {
       TriggerLineConfig{.line = 1, .camera_rate_hz = std::nan("")}};
   CameraTriggerCapture bad_rate(no_rate, clock);
   EXPECT_NE(bad_rate.configuration_error(), nullptr);
-  estimation::TriggerEvent out;
+  hal::TriggerEvent out;
   EXPECT_EQ(bad_rate.classify(edge_at(1, 1, Edge::kRising, 1), out), CaptureOutcome::kRejected);
   EXPECT_NE(CameraTriggerCapture(kCamera, clock, CameraTriggerOptions{.tolerance = 0.5})
                 .configuration_error(),
@@ -382,13 +382,13 @@ TEST(CameraTriggerCapture, NoAllocationPerEvent) {
   CameraTriggerCapture capture(kCamera, clock);
   std::uint64_t exposures = 0;
   std::uint64_t steps = 0;
-  test::AllocationScope scope;
+  executive::AllocationScope scope;
   for (std::int64_t k = 0; k < 10'000; ++k) {
     const std::int64_t t = 1'000 + k * kPeriodNs;
     (void)clock.set_ns(t);
     gpio.inject_edge(t, 5, Edge::kRising);
     gpio.inject_glitch(t + kPeriodNs / 3, 5, 10'000);
-    estimation::TriggerEvent exposure;
+    hal::TriggerEvent exposure;
     hal::Status st;
     CaptureOutcome o;
     while ((o = capture.step(gpio, 0, exposure, st)) != CaptureOutcome::kNoEdge) {
@@ -424,9 +424,9 @@ TEST(CameraTriggerCapture, RealTimeCaptureThread) {
       gpio.inject_edge(t, 5, Edge::kRising);
     }
   });
-  std::vector<estimation::TriggerEvent> out;
+  std::vector<hal::TriggerEvent> out;
   for (int tries = 0; tries < 200 && out.size() < std::size_t(kExposures); ++tries) {
-    estimation::TriggerEvent exposure;
+    hal::TriggerEvent exposure;
     hal::Status st;
     if (capture.step(gpio, 100'000'000, exposure, st) == CaptureOutcome::kExposure) {
       out.push_back(exposure);

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "hal/mock/devices/gpio/mock_gpio_edge_input.hpp"
+#include "hal/mock/gpio/mock_gpio_edge_input.hpp"
 
 namespace navbox::mock {
 namespace {

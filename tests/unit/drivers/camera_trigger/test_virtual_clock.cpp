@@ -1,7 +1,7 @@
 // VirtualClock: lock-step time only moves forward, sleeps jump ahead.
 #include <gtest/gtest.h>
 
-#include "hal/mock/devices/clock/virtual_clock.hpp"
+#include "hal/mock/clock/virtual_clock.hpp"
 
 namespace navbox::mock {
 namespace {

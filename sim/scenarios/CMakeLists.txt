@@ -1,0 +1,28 @@
+# The estimation scenarios in virtual time (Paper 3 §5, Paper 4 §4): a library
+# used by navbox-sim and by the scenario tests.
+add_library(navbox_sim_scenarios STATIC
+  flight_report.cpp
+  flight_scenario.cpp
+  landmark_report.cpp
+  landmark_scenario.cpp
+  landmark_variant_naive_double.cpp
+  landmark_variant_naive_float.cpp
+  landmark_variant_ud_double.cpp
+  landmark_variant_ud_float.cpp)
+target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter)
+navbox_target_defaults(navbox_sim_scenarios)
+
+# The missions, flown closed loop in virtual time (navbox-sim fly).
+add_library(navbox_sim_flight STATIC closed_loop_flight.cpp fly_metrics.cpp fly_report.cpp)
+target_link_libraries(navbox_sim_flight PUBLIC navbox_sim_scenarios navbox_sim_missions
+                                               navbox_mock_can navbox_sim_autopilot navbox_driver_autopilot_can)
+navbox_target_defaults(navbox_sim_flight)
+
+add_executable(navbox-sim
+  main.cpp
+  command_flight.cpp
+  command_fly.cpp
+  command_landmark.cpp
+  command_montecarlo.cpp)
+target_link_libraries(navbox-sim PRIVATE navbox_sim_scenarios navbox_sim_flight Threads::Threads)
+navbox_target_defaults(navbox-sim)

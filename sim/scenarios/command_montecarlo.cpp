@@ -1,0 +1,153 @@
+// Paper 3 Fig. 15: mean RMSE of position and velocity over runs for each
+// delta-pose frequency f and measurement delay d, on all cores.
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "sim/plot/plot.hpp"
+#include "sim/scenarios/cli_args.hpp"
+#include "sim/scenarios/commands.hpp"
+#include "sim/scenarios/flight_scenario.hpp"
+#include "sim/scenarios/json_writer.hpp"
+
+namespace navbox::sim {
+
+namespace {
+
+constexpr double kDelayStep_s = 0.005;  // dt of Paper 3 §5.1
+
+struct Cell {
+  double f_hz = 0.0, delay_s = 0.0;
+  int runs = 0;
+  double rmse_position_m = 0.0, rmse_velocity_mps = 0.0;
+};
+
+std::vector<Cell> make_grid(bool quick, int runs) {
+  const std::vector<double> freqs = quick ? std::vector<double>{10.0, 2.0}
+                                          : std::vector<double>{15.0, 12.0, 9.5, 7.0, 5.0, 3.0, 2.0, 1.0};
+  const int delays = quick ? 2 : 5;
+  std::vector<Cell> grid;
+  for (double f : freqs) {
+    const double lo = kDelayStep_s, hi = 1.0 / f - kDelayStep_s;
+    for (int k = 0; k < delays; ++k) {
+      Cell c;
+      c.f_hz = f;
+      // On the 5 ms grid, from dt to 1/f - dt.
+      c.delay_s = std::round((lo + (hi - lo) * k / (delays - 1)) / kDelayStep_s) * kDelayStep_s;
+      c.runs = runs;
+      grid.push_back(c);
+    }
+  }
+  return grid;
+}
+
+void save_plot(const std::string& path, const std::vector<Cell>& grid) {
+  using namespace navbox::plot;
+  Figure fig(1200, 1400, 4);
+  fig.title("Monte Carlo: mean RMSE over runs (Paper 3 Fig. 15)");
+  std::vector<double> freqs;
+  for (const Cell& c : grid) {
+    if (freqs.empty() || freqs.back() != c.f_hz) freqs.push_back(c.f_hz);
+  }
+  std::vector<double> f_axis, p_at_min_delay, v_at_min_delay;
+  for (double f : freqs) {
+    std::vector<double> d, p, v;
+    for (const Cell& c : grid) {
+      if (c.f_hz != f) continue;
+      d.push_back(c.delay_s);
+      p.push_back(c.rmse_position_m);
+      v.push_back(c.rmse_velocity_mps);
+    }
+    char label[32];
+    std::snprintf(label, sizeof(label), "f = %.1f Hz", f);
+    fig.panel(0).line(d, p, {.label = label});
+    fig.panel(1).line(d, v, {.label = label});
+    f_axis.push_back(f);
+    p_at_min_delay.push_back(p.front());
+    v_at_min_delay.push_back(v.front());
+  }
+  fig.panel(0).title("a) position RMSE vs delay").x_label("delay [s]").y_label("m");
+  fig.panel(1).title("b) velocity RMSE vs delay").x_label("delay [s]").y_label("m/s");
+  fig.panel(2).title("c) position RMSE vs frequency (shortest delay)").x_label("f [Hz]").y_label("m")
+      .line(f_axis, p_at_min_delay, {.label = "position"})
+      .scatter(f_axis, p_at_min_delay, {});
+  fig.panel(3).title("d) velocity RMSE vs frequency (shortest delay)").x_label("f [Hz]").y_label("m/s")
+      .line(f_axis, v_at_min_delay, {.label = "velocity"})
+      .scatter(f_axis, v_at_min_delay, {});
+  fig.save_png(path);
+}
+
+}  // namespace
+
+int command_montecarlo(int argc, char** argv) {
+  const CliArgs args(argc, argv, 2, {"runs", "threads", "duration", "json", "plot"}, {"quick"});
+  const bool quick = args.has("quick");
+  const int runs = int(args.number("runs", quick ? 2 : 20));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = int(args.number("threads", double(hw)));
+  const double duration = args.number("duration", 300.0);
+  if (runs < 1 || runs > 1000) throw std::invalid_argument("--runs must be in [1, 1000]");
+  if (threads < 1 || threads > 256) throw std::invalid_argument("--threads must be in [1, 256]");
+  if (!(duration > 1.0 && duration <= 300.0)) throw std::invalid_argument("--duration must be in (1, 300]");
+  std::vector<Cell> grid = make_grid(quick, runs);
+  const int total = int(grid.size()) * runs;
+  std::vector<double> pos(static_cast<std::size_t>(total)), vel(static_cast<std::size_t>(total));
+  std::atomic<int> next{0}, done{0};
+  std::mutex print;
+  std::fprintf(stderr, "%zu cells x %d runs = %d flights of %.0f s on %d threads\n", grid.size(), runs,
+               total, duration, threads);
+  auto worker = [&] {
+    for (int job = next++; job < total; job = next++) {
+      const Cell& cell = grid[std::size_t(job / runs)];
+      FlightConfig c;
+      c.f_hz = cell.f_hz;
+      c.delay_s = cell.delay_s;
+      c.seed = std::uint64_t(1000 + job % runs);
+      c.duration_s = duration;
+      const FlightResult r = run_flight(c);
+      pos[std::size_t(job)] = r.stats.position.rmse_norm();
+      vel[std::size_t(job)] = r.stats.velocity_yaw_aligned.rmse_norm();
+      const int d = ++done;
+      std::lock_guard<std::mutex> lock(print);
+      if (d % std::max(1, total / 40) == 0 || d == total) {
+        std::fprintf(stderr, "  %d / %d flights done\n", d, total);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  JsonWriter json;
+  json.begin_object().value("scenario", "montecarlo").value("runs_per_cell", runs).value("duration_s", duration);
+  json.value("velocity_metric", "RMS of the velocity error norm, truth rotated by the yaw error (Paper 3 §5.1)");
+  json.begin_array("cells");
+  std::printf("%8s %9s %6s %16s %18s\n", "f [Hz]", "delay [s]", "runs", "rmse pos [m]", "rmse vel [m/s]");
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    Cell& c = grid[i];
+    for (int k = 0; k < runs; ++k) {
+      c.rmse_position_m += pos[i * std::size_t(runs) + std::size_t(k)] / runs;
+      c.rmse_velocity_mps += vel[i * std::size_t(runs) + std::size_t(k)] / runs;
+    }
+    std::printf("%8.2f %9.3f %6d %16.4f %18.4f\n", c.f_hz, c.delay_s, c.runs, c.rmse_position_m,
+                c.rmse_velocity_mps);
+    json.begin_object()
+        .value("f_hz", c.f_hz)
+        .value("delay_s", c.delay_s)
+        .value("runs", c.runs)
+        .value("rmse_position_m", c.rmse_position_m)
+        .value("rmse_velocity_mps", c.rmse_velocity_mps)
+        .end_object();
+  }
+  json.end_array().end_object();
+  if (args.has("json") && !json.save(args.text("json"))) {
+    throw std::runtime_error("cannot write " + args.text("json") + " (does its folder exist?)");
+  }
+  if (args.has("plot")) save_plot(args.text("plot"), grid);
+  return 0;
+}
+
+}  // namespace navbox::sim

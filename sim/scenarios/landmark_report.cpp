@@ -1,0 +1,174 @@
+#include "sim/scenarios/landmark_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sim/plot/plot.hpp"
+#include "sim/scenarios/flight_report.hpp"
+
+namespace navbox::sim {
+
+Trend position_trend(const LandmarkResult& r) {
+  std::vector<double> position;
+  for (const HalfMaxima& m : r.hourly) position.push_back(m.position_3sigma_m);
+  return hourly_trend(position, int(std::floor(r.sim_hours + 1e-9)));
+}
+
+KsTest leg_peaks_ks(const LandmarkResult& r) { return ks_two_sample(r.leg_peaks_m[0], r.leg_peaks_m[1]); }
+
+void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r) {
+  json.begin_object()
+      .value("scenario", "lr24h")
+      .value("seed", static_cast<unsigned long long>(config.seed))
+      .value("sim_hours", r.sim_hours)
+      .value("wall_s", r.wall_s)
+      .value("switches", r.counters.switches)
+      .value("targets_reached", r.targets_reached)
+      .value("switch_rotation", estimation::rotation_name(config.rotation))
+      .value("gravity_pseudo_measurement", config.gravity)
+      .value("first_estimate_jacobians", config.first_estimate_jacobians);
+  json.begin_object("nees")
+      .value("position", r.stats.position.nees_mean())
+      .value("velocity", r.stats.velocity.nees_mean())
+      .value("attitude", r.stats.attitude.nees_mean())
+      .end_object();
+  json.begin_object("max_3sigma");
+  const char* names[2] = {"first_half", "second_half"};
+  for (int h = 0; h < 2; ++h) {
+    json.begin_object(names[h])
+        .value("position_m", r.halves[std::size_t(h)].position_3sigma_m)
+        .value("yaw_rad", r.halves[std::size_t(h)].yaw_3sigma_rad)
+        .end_object();
+  }
+  std::vector<double> position, yaw;
+  for (const HalfMaxima& m : r.hourly) {
+    position.push_back(m.position_3sigma_m);
+    yaw.push_back(m.yaw_3sigma_rad);
+  }
+  json.begin_object("per_hour").array("position_m", position).array("yaw_rad", yaw).end_object();
+  const Trend trend = position_trend(r);
+  json.begin_object("per_hour_trend_position")
+      .value("slope_m_per_h", trend.slope_per_h)
+      .value("sigma_m_per_h", trend.sigma_per_h)
+      .value("hours", trend.samples)
+      .end_object();
+  json.end_object();
+  json.begin_object("leg_peaks_3sigma_position");
+  for (int h = 0; h < 2; ++h) {
+    const PeakSpread s = peak_spread(r.leg_peaks_m[std::size_t(h)]);
+    json.begin_object(names[h])
+        .value("legs", s.legs)
+        .value("median_m", s.median_m)
+        .value("sd_m", s.sd_m)
+        .value("max_m", s.max_m)
+        .end_object();
+  }
+  const KsTest ks = leg_peaks_ks(r);
+  json.value("ks_d", ks.d).value("ks_p", ks.p).end_object();
+  json.begin_object("rmse")
+      .value("position_m", r.stats.position.rmse_norm())
+      .value("velocity_mps", r.stats.velocity.rmse_norm())
+      .value("attitude_rad", r.stats.attitude.rmse_norm())
+      .end_object();
+  json.begin_object("within_3sigma")
+      .value("position", r.stats.position.within_3sigma())
+      .value("velocity", r.stats.velocity.within_3sigma())
+      .value("attitude", r.stats.attitude.within_3sigma())
+      .end_object();
+  json.value("psd_violations", static_cast<unsigned long long>(r.psd_violations))
+      .value("diverged", r.diverged)
+      .value("max_slots", r.max_slots)
+      .value("filter_heap_allocations", static_cast<unsigned long long>(r.filter_allocations));
+  write_counters_json(json, r.counters, r.rejections);
+  json.end_object();
+}
+
+void print_landmark_summary(const LandmarkResult& r) {
+  std::printf("landmark flight: %.2f h sim in %.1f s wall, %llu switches, %llu targets reached\n",
+              r.sim_hours, r.wall_s, static_cast<unsigned long long>(r.counters.switches),
+              static_cast<unsigned long long>(r.targets_reached));
+  std::printf("  NEES (per dof)  position %.3f  velocity %.3f  attitude %.3f\n",
+              r.stats.position.nees_mean(), r.stats.velocity.nees_mean(), r.stats.attitude.nees_mean());
+  std::printf("  max 3 sigma     first half: %.3f m, %.4f rad yaw   second half: %.3f m, %.4f rad yaw\n",
+              r.halves[0].position_3sigma_m, r.halves[0].yaw_3sigma_rad, r.halves[1].position_3sigma_m,
+              r.halves[1].yaw_3sigma_rad);
+  if (r.hourly.size() > 1) {
+    double lo = 1e300, hi = 0.0;
+    for (const HalfMaxima& m : r.hourly) {
+      lo = std::min(lo, m.position_3sigma_m);
+      hi = std::max(hi, m.position_3sigma_m);
+    }
+    std::printf("  max 3 sigma per hour: position %.4f .. %.4f m over %zu hours", lo, hi, r.hourly.size());
+    const Trend trend = position_trend(r);
+    if (trend.samples >= 3) {
+      std::printf(", trend %+.2f +- %.2f um/h (1 sigma)", 1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h);
+    }
+    std::printf("\n");
+  }
+  const PeakSpread first = peak_spread(r.leg_peaks_m[0]), second = peak_spread(r.leg_peaks_m[1]);
+  if (first.legs > 0 && second.legs > 0) {
+    const KsTest ks = leg_peaks_ks(r);
+    std::printf("  leg peaks 3 sigma first half: %d legs, median %.5f m, sd %.5f m   second half: %d legs, "
+                "median %.5f m, sd %.5f m   same distribution? KS D %.4f, p %.3f\n",
+                first.legs, first.median_m, first.sd_m, second.legs, second.median_m, second.sd_m, ks.d, ks.p);
+  }
+  std::printf("  RMSE            position %.4f m  velocity %.4f m/s  attitude %.4f rad\n",
+              r.stats.position.rmse_norm(), r.stats.velocity.rmse_norm(), r.stats.attitude.rmse_norm());
+  std::printf("  PRFs augmented %llu, PRF updates %llu (+ %llu of the reference landmark), psd violations %llu, "
+              "diverged %s, rejections %llu\n",
+              static_cast<unsigned long long>(r.counters.prfs_augmented),
+              static_cast<unsigned long long>(r.counters.prf_updates),
+              static_cast<unsigned long long>(r.counters.reference_prf_updates),
+              static_cast<unsigned long long>(r.psd_violations), r.diverged ? "yes" : "no",
+              static_cast<unsigned long long>(r.rejections.total()));
+}
+
+void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r) {
+  using namespace navbox::plot;
+  const LandmarkSeries& s = r.series;
+  auto negate = [](const std::vector<double>& v) {
+    std::vector<double> n(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) n[i] = -v[i];
+    return n;
+  };
+  Figure fig(1400, 1800, 5);
+  char title[128];
+  std::snprintf(title, sizeof(title), "LR-INS landmark flight, %.1f h, seed %llu, %llu switches",
+                r.sim_hours, static_cast<unsigned long long>(config.seed),
+                static_cast<unsigned long long>(r.counters.switches));
+  fig.title(title);
+  fig.panel(0).title("x position error and 3 sigma (1 Hz samples)").y_label("m")
+      .line(s.t_h, s.e_px, {.label = "error", .color = colors::kRed})
+      .line(s.t_h, s.s3_px, {.label = "3 sigma", .color = colors::kBlue})
+      .line(s.t_h, negate(s.s3_px), {.color = colors::kBlue});
+  fig.panel(1).title("yaw error and 3 sigma").y_label("rad")
+      .line(s.t_h, s.e_yaw, {.label = "error", .color = colors::kRed})
+      .line(s.t_h, s.s3_yaw, {.label = "3 sigma", .color = colors::kBlue})
+      .line(s.t_h, negate(s.s3_yaw), {.color = colors::kBlue});
+  fig.panel(2).title("running mean NEES per dof (1 = consistent)").x_label("t [h]").y_label("NEES")
+      .line(s.t_h, s.nees_p, {.label = "position"})
+      .line(s.t_h, s.nees_v, {.label = "velocity"})
+      .line(s.t_h, s.nees_att, {.label = "attitude"});
+  auto zoom = [&](int panel, const char* what, const char* unit, const std::vector<double>& e,
+                  const std::vector<double>& s3) {
+    Panel& p = fig.panel(std::size_t(panel));
+    char zoom_title[128];
+    std::snprintf(zoom_title, sizeof(zoom_title), "%s, %.0f s from t0 = %.1f h: o PRF augmented, x switch",
+                  what, config.zoom_length_s, config.zoom_start_h);
+    p.title(zoom_title).x_label("t - t0 [s]").y_label(unit);
+    p.line(s.zoom_t_s, e, {.label = "error", .color = colors::kRed})
+        .line(s.zoom_t_s, s3, {.label = "3 sigma", .color = colors::kBlue})
+        .line(s.zoom_t_s, negate(s3), {.color = colors::kBlue});
+    p.scatter(s.zoom_augment_t_s, std::vector<double>(s.zoom_augment_t_s.size(), 0.0),
+              {.label = "augment", .color = colors::kBlack, .shape = MarkerShape::kCircle});
+    p.scatter(s.zoom_switch_t_s, std::vector<double>(s.zoom_switch_t_s.size(), 0.0),
+              {.label = "switch", .color = colors::kPurple, .shape = MarkerShape::kCross});
+  };
+  zoom(3, "x position error", "m", s.zoom_e_px, s.zoom_s3_px);
+  zoom(4, "yaw error", "rad", s.zoom_e_yaw, s.zoom_s3_yaw);
+  fig.save_png(path);
+}
+
+}  // namespace navbox::sim
