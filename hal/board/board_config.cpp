@@ -14,17 +14,18 @@ std::string source_key(std::string_view section, std::string_view key) {
 }
 }  // namespace
 
-void SourceMap::set(std::string_view section, std::string_view key, int line) {
-  lines_[source_key(section, key)] = line;
+void SourceMap::set(std::string_view section, std::string_view key, SourcePosition at) {
+  positions_[source_key(section, key)] = at;
 }
 
-int SourceMap::line(std::string_view section, std::string_view key) const {
+SourcePosition SourceMap::position(std::string_view section, std::string_view key) const {
   if (!key.empty()) {
-    if (const auto it = lines_.find(source_key(section, key)); it != lines_.end())
+    if (const auto it = positions_.find(source_key(section, key)); it != positions_.end())
       return it->second;
   }
-  if (const auto it = lines_.find(source_key(section, {})); it != lines_.end()) return it->second;
-  return 0;
+  if (const auto it = positions_.find(source_key(section, {})); it != positions_.end())
+    return it->second;
+  return {};
 }
 
 const ThreadConfig* BoardConfig::find_thread(std::string_view thread_name) const {

@@ -1,5 +1,5 @@
 // A board as the rest of navbox sees it: what is wired where and how the
-// threads run, typed and with units, read from boards/<name>/board.conf by
+// threads run, typed and with units, read from boards/<name>/board.toml by
 // load_board() (board_reader.hpp). Sections that only an RT board has (imu,
 // trigger, can, filter, camera) are empty optionals on a companion board.
 #pragma once
@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "hal/board/source_position.hpp"
+
 namespace navbox::board {
 
 enum class Role : std::uint8_t { kRt, kCompanion };
@@ -27,7 +29,7 @@ enum class FilterScalar : std::uint8_t { kDouble, kFloat };
 struct ThreadConfig {
   std::string name;             ///< "imu" for [thread.imu]
   int priority = 0;             ///< SCHED_FIFO 1..99; 0: not real-time (SCHED_OTHER)
-  int cpu = -1;                 ///< CPU to pin to; -1: any ('cpu = any', non-RT threads only)
+  int cpu = -1;                 ///< CPU to pin to; -1: any ('cpu = "any"', non-RT threads only)
   std::size_t stack_bytes = 0;  ///< fixed stack, prefaulted
   double period_s = 0.0;        ///< wake-up period; 0: event-driven (no period_s key)
 };
@@ -97,19 +99,24 @@ struct DaemonConfig {
 };
 
 /// Where each key was found, so that later checks (check_against_host) can
-/// name the line to fix.
+/// name the line (and column) to fix.
 class SourceMap {
  public:
-  void set(std::string_view section, std::string_view key, int line);
-  /// Line of section.key; of the section header if the key is absent; 0 if neither.
-  [[nodiscard]] int line(std::string_view section, std::string_view key = {}) const;
+  void set(std::string_view section, std::string_view key, SourcePosition at);
+  void set(std::string_view section, std::string_view key, int line) { set(section, key, {line, 0}); }
+  /// Position of section.key; of the table header if the key is absent; line 0 if neither.
+  [[nodiscard]] SourcePosition position(std::string_view section, std::string_view key = {}) const;
+  /// Line of section.key; of the table header if the key is absent; 0 if neither.
+  [[nodiscard]] int line(std::string_view section, std::string_view key = {}) const {
+    return position(section, key).line;
+  }
 
  private:
-  std::map<std::string, int, std::less<>> lines_;
+  std::map<std::string, SourcePosition, std::less<>> positions_;
 };
 
 struct BoardConfig {
-  std::filesystem::path file;  ///< the board.conf it was read from
+  std::filesystem::path file;  ///< the board.toml it was read from
   std::string name;
   std::string description;
   Role role = Role::kRt;

@@ -1,16 +1,17 @@
-// load_board(): board.conf -> BoardConfig, every section read by its own
-// function with SectionReader, then the consistency rules (board_rules.cpp).
+// load_board(): board.toml -> BoardConfig, every section (TOML table) read by
+// its own function with SectionReader, then the consistency rules
+// (board_rules.cpp).
 #include "hal/board/board_reader.hpp"
 
 #include <algorithm>
 #include <array>
-#include <fstream>
-#include <sstream>
+#include <span>
 
+#include "hal/board/board_file.hpp"
 #include "hal/board/board_rules.hpp"
-#include "hal/board/conf_file.hpp"
 #include "hal/board/did_you_mean.hpp"
 #include "hal/board/section_reader.hpp"
+#include "hal/board/toml_node.hpp"
 
 namespace navbox::board {
 namespace {
@@ -46,7 +47,7 @@ void store(T& field, const std::optional<V>& value, ParsedKeys& parsed, const Se
   parsed.add(r.name(), key);
 }
 
-/// GPIO chip + line or 'none' (data-ready).
+/// GPIO chip + line, or "none" (data-ready).
 void read_data_ready(SectionReader& r, ImuConfig& imu, ParsedKeys& parsed, ErrorSink& errors) {
   const auto chip = r.text("data_ready_gpio_chip", Need::kRequired);
   if (!chip) {
@@ -56,10 +57,9 @@ void read_data_ready(SectionReader& r, ImuConfig& imu, ParsedKeys& parsed, Error
   parsed.add(r.name(), "data_ready_gpio_chip");
   if (*chip == "none") {
     if (r.has("data_ready_gpio_line")) {
-      errors.add(r.line("data_ready_gpio_line"),
-                 "'data_ready_gpio_line' in [imu] needs a data_ready_gpio_chip (it is 'none'): "
-                 "remove the line "
-                 "or name the chip");
+      errors.add(r.where("data_ready_gpio_line"),
+                 "'data_ready_gpio_line' in [imu] needs a data_ready_gpio_chip (it is \"none\"): "
+                 "remove the line or name the chip");
     }
     r.known("data_ready_gpio_line");
     return;
@@ -115,7 +115,7 @@ class Reader {
     store(t.gpio_chip, r.text("gpio_chip", Need::kRequired), parsed_, r, "gpio_chip");
     if (const auto lines = r.integer_list("gpio_lines", Need::kRequired, 0, 1023)) {
       if (lines->empty() || lines->size() > 4) {
-        errors_.add(r.line("gpio_lines"),
+        errors_.add(r.where("gpio_lines"),
                     "'gpio_lines' in [trigger] must list 1 to 4 lines (one per camera "
                     "trigger), got " +
                         std::to_string(lines->size()));
@@ -222,14 +222,13 @@ std::vector<std::string_view> known_section_names() {
   return names;
 }
 
-/// Reads one section; false if its name is not a known one.
-bool read_section(Reader& reader, SectionReader& r) {
+bool is_one_of(std::string_view name, std::span<const std::string_view> names) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+/// Reads one plain section ([board], [imu], ...) with its reader function.
+void read_plain_section(Reader& reader, SectionReader& r) {
   const std::string_view n = r.name();
-  const std::string_view kind = n.substr(0, n.find('.'));
-  const std::string_view instance =
-      n.find('.') == std::string_view::npos ? "" : n.substr(n.find('.') + 1);
-  const bool known_daemon =
-      std::find(kDaemonNames.begin(), kDaemonNames.end(), instance) != kDaemonNames.end();
   if (n == "board") {
     reader.board(r);
   } else if (n == "imu") {
@@ -244,25 +243,85 @@ bool read_section(Reader& reader, SectionReader& r) {
     reader.filter(r);
   } else if (n == "camera") {
     reader.camera(r);
-  } else if (kind == "thread" && !instance.empty()) {
-    reader.thread(r, instance);
-  } else if (kind == "daemon" && known_daemon) {
-    reader.daemon(r, instance);
-  } else {
-    return false;
   }
-  return true;
+}
+
+/// The tables of [kind.<name>] sections in file order (a TOML table keeps its keys sorted).
+std::vector<std::pair<std::string, const toml::table*>> named_tables(const toml::table& kind_table,
+                                                                     std::string_view kind,
+                                                                     ErrorSink& errors) {
+  std::vector<std::pair<std::string, const toml::table*>> tables;
+  for (const auto& [key, node] : kind_table) {
+    if (const auto* table = node.as_table()) {
+      tables.emplace_back(std::string(key.str()), table);
+      continue;
+    }
+    errors.add(position_of(key.source()),
+               "'" + std::string(key.str()) + "' in [" + std::string(kind) + "] is not a " +
+                   std::string(kind) + ": its keys belong in a [" + std::string(kind) +
+                   ".<name>] section (e.g. [" + std::string(kind) + "." +
+                   (kind == "thread" ? "imu" : "vo") + "])");
+  }
+  std::stable_sort(tables.begin(), tables.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin < b.second->source().begin;
+  });
+  return tables;
+}
+
+/// Reads every section of the file; reports values that are not sections and unknown sections.
+void read_sections(const toml::table& root, Reader& reader, BoardConfig& config,
+                   ErrorSink& errors) {
+  const std::vector<std::string_view> section_names = known_section_names();
+  const auto read = [&](const std::string& name, const toml::table& table, auto&& read_fn) {
+    SectionReader r(name, table, errors, config.source);
+    read_fn(r);
+    r.finish();
+  };
+  // [board] first: the role decides what the other sections need.
+  for (const std::string_view name : kPlainSections) {
+    if (const auto* table = root.get_as<toml::table>(name)) {
+      read(std::string(name), *table, [&](SectionReader& r) { read_plain_section(reader, r); });
+    }
+  }
+  if (const auto* threads = root.get_as<toml::table>("thread")) {
+    for (const auto& [name, table] : named_tables(*threads, "thread", errors)) {
+      read("thread." + name, *table, [&](SectionReader& r) { reader.thread(r, name); });
+    }
+  }
+  if (const auto* daemons = root.get_as<toml::table>("daemon")) {
+    for (const auto& [name, table] : named_tables(*daemons, "daemon", errors)) {
+      const std::string section = "daemon." + name;
+      if (!is_one_of(name, kDaemonNames)) {
+        errors.add(position_of(table->source()),
+                   "unknown section [" + section + "]" + did_you_mean(section, section_names));
+        continue;
+      }
+      read(section, *table, [&](SectionReader& r) { reader.daemon(r, name); });
+    }
+  }
+  for (const auto& [key, node] : root) {
+    const std::string_view name = key.str();
+    const bool known = is_one_of(name, kPlainSections) || name == "thread" || name == "daemon";
+    if (node.is_table() && known) continue;
+    if (node.is_table()) {
+      errors.add(position_of(node.source()),
+                 "unknown section [" + std::string(name) + "]" + did_you_mean(name, section_names));
+    } else if (known) {
+      errors.add(position_of(key.source()),
+                 "'" + std::string(name) + "' is a section: write [" + std::string(name) +
+                     "] and its keys on the lines below it");
+    } else {
+      errors.add(position_of(key.source()),
+                 "key '" + std::string(name) + "' outside any section: start with [board]");
+    }
+  }
 }
 
 /// Which sections a role needs and which it must not have.
-void check_sections_for_role(const std::vector<ConfSection>& sections, const BoardConfig& config,
+void check_sections_for_role(const toml::table& root, const BoardConfig& config,
                              const ParsedKeys& parsed, ErrorSink& errors) {
-  const auto find = [&](std::string_view name) {
-    return std::find_if(sections.begin(), sections.end(),
-                        [&](const ConfSection& s) { return s.name == name; });
-  };
-  if (find("dds") == sections.end()) errors.add(0, "missing section [dds]: every board talks DDS");
-  if (find("board") == sections.end()) {
+  if (!root.contains("dds")) errors.add(0, "missing section [dds]: every board talks DDS");
+  if (!root.contains("board")) {
     errors.add(
         0,
         "missing section [board] (name, description, role, arch, toolchain, cpu_count, hal_port)");
@@ -270,14 +329,14 @@ void check_sections_for_role(const std::vector<ConfSection>& sections, const Boa
   }
   if (!parsed.ok("board", "role")) return;
   for (const std::string_view name : {"imu", "trigger", "can", "filter", "camera"}) {
-    const auto it = find(name);
-    if (config.role == Role::kRt && it == sections.end()) {
+    const toml::node* section = root.get(name);
+    if (config.role == Role::kRt && !section) {
       errors.add(0, "missing section [" + std::string(name) + "]: a role = rt board needs it");
-    } else if (config.role == Role::kCompanion && it != sections.end()) {
-      errors.add(
-          it->line,
-          "[" + std::string(name) +
-              "] is not used on a companion board (role = companion): remove it or set role = rt");
+    } else if (config.role == Role::kCompanion && section) {
+      errors.add(position_of(section->source()),
+                 "[" + std::string(name) +
+                     "] is not used on a companion board (role = companion): remove it or set "
+                     "role = rt");
     }
   }
 }
@@ -288,61 +347,23 @@ std::variant<BoardConfig, std::vector<BoardError>> load_board(const std::filesys
   std::filesystem::path folder = dir;
   if (folder.has_filename() == false && folder.has_parent_path())
     folder = folder.parent_path();  // "boards/x/"
-  const std::filesystem::path file = folder / "board.conf";
+  const std::filesystem::path file = folder / kBoardFileName;
   ErrorSink errors(file.string());
+  const std::optional<toml::table> root = parse_board_file(file, errors);
+  if (!root) return errors.take();
 
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    errors.add(0, std::filesystem::exists(file, ec)
-                      ? "is not a regular file"
-                      : "no such file: a board folder holds a board.conf (see boards/README.md)");
-    return errors.take();
-  }
-  const auto size = std::filesystem::file_size(file, ec);
-  if (ec || size > kMaxBoardFileBytes) {
-    errors.add(0, ec ? "cannot read its size: " + ec.message()
-                     : "is " + std::to_string(size) + " bytes, more than a board file can be (" +
-                           std::to_string(kMaxBoardFileBytes) + "): is it the right file?");
-    return errors.take();
-  }
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in.good() && !in.eof()) {
-    errors.add(0, "cannot read the file (permissions?)");
-    return errors.take();
-  }
-
-  const std::vector<ConfSection> sections = parse_conf(text.str(), errors);
   BoardConfig config;
   config.file = file;
   ParsedKeys parsed;
   Reader reader(config, parsed, errors);
-  const std::vector<std::string_view> section_names = known_section_names();
-  // [board] first: the role decides what the other sections need.
-  std::vector<const ConfSection*> order;
-  for (const ConfSection& section : sections) {
-    if (section.name == "board")
-      order.insert(order.begin(), &section);
-    else
-      order.push_back(&section);
-  }
-  for (const ConfSection* section_ptr : order) {
-    const ConfSection& section = *section_ptr;
-    SectionReader r(section, errors, config.source);
-    if (!read_section(reader, r)) {
-      errors.add(section.line, "unknown section [" + section.name + "]" +
-                                   did_you_mean(section.name, section_names));
-      continue;
-    }
-    r.finish();
-  }
-  check_sections_for_role(sections, config, parsed, errors);
+  read_sections(*root, reader, config, errors);
+  check_sections_for_role(*root, config, parsed, errors);
 
+  std::error_code ec;
   std::filesystem::path absolute = std::filesystem::absolute(folder, ec).lexically_normal();
   if (!absolute.has_filename()) absolute = absolute.parent_path();  // "." -> "/.../boards/x/"
   if (parsed.ok("board", "name") && config.name != absolute.filename().string()) {
-    errors.add(config.source.line("board", "name"),
+    errors.add(config.source.position("board", "name"),
                "name '" + config.name + "' does not match the board folder '" +
                    absolute.filename().string() + "': a board is named by its folder");
   }
@@ -355,7 +376,9 @@ std::variant<BoardConfig, std::vector<BoardError>> load_board(const std::filesys
   if (!errors.empty()) {
     std::vector<BoardError> found = errors.take();
     std::stable_sort(found.begin(), found.end(),
-                     [](const BoardError& a, const BoardError& b) { return a.line < b.line; });
+                     [](const BoardError& a, const BoardError& b) {
+                       return a.line != b.line ? a.line < b.line : a.column < b.column;
+                     });
     return found;
   }
   return config;

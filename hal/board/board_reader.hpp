@@ -1,4 +1,4 @@
-// Reads and validates a board folder: <dir>/board.conf (format: boards/README.md).
+// Reads and validates a board folder: <dir>/board.toml (format: boards/README.md).
 // Start-up code: it allocates and reads files, and runs before any RT thread.
 #pragma once
 
@@ -11,8 +11,9 @@
 
 namespace navbox::board {
 
-/// Loads <dir>/board.conf; returns the config, or every error found (not just
-/// the first). Checks syntax, known sections and keys, types and units, and
+/// Loads <dir>/board.toml; returns the config, or every error found (not just
+/// the first; a TOML syntax error stops the reading). Checks TOML syntax, known
+/// sections and keys, types and units, and
 /// the board's own consistency (board_rules.hpp). Toolchain paths are
 /// relative to the project root, the folder that holds boards/ (dir/../..).
 [[nodiscard]] std::variant<BoardConfig, std::vector<BoardError>> load_board(

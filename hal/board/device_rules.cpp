@@ -32,14 +32,14 @@ class DeviceRules : public rules::RuleContext {
     const AdisLimits& limits = adis_limits(imu.model);
     const std::string model(limits.name);
     if (ok("imu", "spi_mode") && imu.spi_mode != limits.spi_mode) {
-      add(line("imu", "spi_mode"), "spi_mode " + std::to_string(imu.spi_mode) +
+      add(where("imu", "spi_mode"), "spi_mode " + std::to_string(imu.spi_mode) +
                                        " is wrong for the " + model + ": it needs SPI mode " +
                                        std::to_string(limits.spi_mode) + " (CPOL = 1, CPHA = 1)");
     }
     std::optional<int> divider;
     if (ok("imu", "sample_rate_hz") && ok("imu", "sample_clock")) {
       const double rate = imu.sample_rate_hz;
-      const int at = line("imu", "sample_rate_hz");
+      const SourcePosition at = where("imu", "sample_rate_hz");
       const double internal_max = limits.internal_base_hz / limits.min_divider;
       if (!(rate > 0.0)) {
         add(at, "sample_rate_hz " + num(rate) + " must be positive");
@@ -60,7 +60,7 @@ class DeviceRules : public rules::RuleContext {
                       " and " + num(limits.internal_base_hz / (below - 1)) + " Hz");
         }
       } else if (limits.external_max_hz <= 0.0) {
-        add(line("imu", "sample_clock"), "sample_clock = external is not supported for the " +
+        add(where("imu", "sample_clock"), "sample_clock = external is not supported for the " +
                                              model + " by navbox: use internal");
       } else if (rate > limits.external_max_hz) {
         add(at, "sample_rate_hz " + num(rate) + " exceeds the " + model +
@@ -72,7 +72,7 @@ class DeviceRules : public rules::RuleContext {
           divider && limits.low_power_spi_hz > 0 && *divider >= limits.low_power_min_divider;
       const std::uint32_t max = low_power ? limits.low_power_spi_hz : limits.max_spi_hz;
       if (imu.spi_speed_hz > max) {
-        add(line("imu", "spi_speed_hz"),
+        add(where("imu", "spi_speed_hz"),
             "spi_speed_hz " + std::to_string(imu.spi_speed_hz) + " exceeds the " + model +
                 "'s SPI clock limit of " + std::to_string(max) + " Hz" +
                 (low_power ? " at sample rates this low (low-power mode)" : ""));
@@ -84,13 +84,13 @@ class DeviceRules : public rules::RuleContext {
     if (!c_.trigger || !ok("trigger", "camera_rate_hz")) return;
     const TriggerConfig& t = *c_.trigger;
     if (!(t.camera_rate_hz > 0.0) || t.camera_rate_hz > 1000.0) {
-      add(line("trigger", "camera_rate_hz"),
+      add(where("trigger", "camera_rate_hz"),
           "camera_rate_hz " + num(t.camera_rate_hz) + " must be in (0, 1000]");
       return;
     }
     const double half_period_us = 0.5e6 / t.camera_rate_hz;
     if (ok("trigger", "debounce_us") && t.debounce_us >= half_period_us) {
-      add(line("trigger", "debounce_us"),
+      add(where("trigger", "debounce_us"),
           "debounce_us " + std::to_string(t.debounce_us) +
               " is not below half the camera period (" + num(half_period_us) + " us at " +
               num(t.camera_rate_hz) + " Hz): triggers would be lost");
@@ -102,14 +102,14 @@ class DeviceRules : public rules::RuleContext {
     const FilterConfig& f = *c_.filter;
     if (ok("filter", "baro_sigma_m") && f.baro_sigma_m != 0.0) {
       if (!(f.baro_sigma_m > 0.0)) {
-        add(line("filter", "baro_sigma_m"), "baro_sigma_m must be positive (leave it out to not fuse the barometer)");
+        add(where("filter", "baro_sigma_m"), "baro_sigma_m must be positive (leave it out to not fuse the barometer)");
       } else if (c_.imu && ok("imu", "model") && c_.imu->model != ImuModel::kAdis16407) {
-        add(line("filter", "baro_sigma_m"), "baro_sigma_m is set but the " + std::string(adis_limits(c_.imu->model).name) +
+        add(where("filter", "baro_sigma_m"), "baro_sigma_m is set but the " + std::string(adis_limits(c_.imu->model).name) +
                                                 " has no barometer (only the ADIS16407 has BARO_OUT)");
       }
     }
     if (ok("filter", "odometry_max_delay_s") && !(f.odometry_max_delay_s > 0.0)) {
-      add(line("filter", "odometry_max_delay_s"), "odometry_max_delay_s must be positive");
+      add(where("filter", "odometry_max_delay_s"), "odometry_max_delay_s must be positive");
       return;
     }
     if (!ok("filter", "odometry_max_delay_s") || !ok("filter", "max_clones") ||
@@ -123,7 +123,7 @@ class DeviceRules : public rules::RuleContext {
     const int lines = std::max<int>(1, static_cast<int>(c_.trigger->gpio_lines.size()));
     const int needed = f.max_keyframes + in_flight * lines;
     if (needed > f.max_clones) {
-      add(line("filter", "max_clones"),
+      add(where("filter", "max_clones"),
           "max_clones " + std::to_string(f.max_clones) + " is fewer than the worst case " +
               std::to_string(needed) + " = max_keyframes " + std::to_string(f.max_keyframes) +
               " + " + std::to_string(in_flight) +
@@ -140,7 +140,7 @@ class DeviceRules : public rules::RuleContext {
       const auto& p = cam.p_body_cam_m;
       const double length_m = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       if (length_m > kMaxLeverArm_m) {
-        add(line("camera", "p_body_cam_m"),
+        add(where("camera", "p_body_cam_m"),
             "p_body_cam_m puts the camera " + num(length_m) + " m from the IMU, more than " +
                 num(kMaxLeverArm_m) + " m on one navigation box: the lever arm is in metres");
       }
@@ -149,7 +149,7 @@ class DeviceRules : public rules::RuleContext {
       const auto& q = cam.q_body_cam_wxyz;
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       if (!(std::abs(norm - 1.0) <= kUnitQuaternionTolerance)) {
-        add(line("camera", "q_body_cam_wxyz"),
+        add(where("camera", "q_body_cam_wxyz"),
             "q_body_cam_wxyz has norm " + num(norm) +
                 ", not a unit quaternion (w, x, y, z): normalize it (within " +
                 num(kUnitQuaternionTolerance) + ")");
@@ -160,13 +160,14 @@ class DeviceRules : public rules::RuleContext {
   void device_name(std::string_view section, std::string_view key, const std::string& value,
                    bool (*valid)(std::string_view), std::string_view linux_form) {
     if (!ok(section, key) || !ok("board", "hal_port")) return;
-    const std::string where =
-        "'" + std::string(key) + " = " + value + "' in [" + std::string(section) + "]";
+    const std::string setting =
+        "'" + std::string(key) + " = \"" + value + "\"' in [" + std::string(section) + "]";
     if (c_.hal_port == HalPort::kMock && value != "mock") {
-      add(line(section, key), where + ": hal_port = mock runs on simulated devices, write 'mock'");
+      add(where(section, key),
+          setting + ": hal_port = \"mock\" runs on simulated devices, write \"mock\"");
     } else if (c_.hal_port == HalPort::kLinux && !valid(value)) {
-      add(line(section, key),
-          where + ": expected " + std::string(linux_form) + " for hal_port = linux");
+      add(where(section, key),
+          setting + ": expected " + std::string(linux_form) + " for hal_port = \"linux\"");
     }
   }
 
@@ -176,7 +177,7 @@ class DeviceRules : public rules::RuleContext {
                   "/dev/spidev<bus>.<chip select>");
       if (c_.imu->data_ready) {
         device_name("imu", "data_ready_gpio_chip", c_.imu->data_ready->chip, is_gpiochip,
-                    "gpiochip<N> or none");
+                    "gpiochip<N> or \"none\"");
       }
     }
     if (c_.trigger)
@@ -189,7 +190,7 @@ class DeviceRules : public rules::RuleContext {
                                             250'000, 500'000, 800'000, 1'000'000};
         if (std::find(std::begin(kRates), std::end(kRates), c_.can->bitrate_bps) ==
             std::end(kRates)) {
-          add(line("can", "bitrate_bps"),
+          add(where("can", "bitrate_bps"),
               "bitrate_bps " + std::to_string(c_.can->bitrate_bps) +
                   " is not a standard CAN bit rate (10000, 20000, 50000, 100000, "
                   "125000, 250000, 500000, 800000, 1000000)");
@@ -197,13 +198,13 @@ class DeviceRules : public rules::RuleContext {
       }
     }
     if (ok("dds", "interface") && !is_interface_name(c_.dds.interface)) {
-      add(line("dds", "interface"), "'" + c_.dds.interface +
+      add(where("dds", "interface"), "'" + c_.dds.interface +
                                         "' in [dds] is not a network interface name "
                                         "(1..15 letters, digits, '_', '-', '.')");
     }
     for (const std::string& peer : c_.dds.peers) {
       if (!is_peer(peer)) {
-        add(line("dds", "peers"),
+        add(where("dds", "peers"),
             "peer '" + peer + "' in [dds] is neither an IPv4 address nor a host name");
       }
     }
@@ -211,7 +212,7 @@ class DeviceRules : public rules::RuleContext {
 
   void toolchain(const std::filesystem::path& root) {
     if (!ok("board", "toolchain") || c_.toolchain == "host") return;
-    const int at = line("board", "toolchain");
+    const SourcePosition at = where("board", "toolchain");
     const std::filesystem::path file = root / c_.toolchain;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) {

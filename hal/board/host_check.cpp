@@ -62,8 +62,8 @@ std::vector<BoardError> check_against_host(const BoardConfig& config, int online
 
 std::vector<BoardError> check_against_host(const BoardConfig& c, const HostFacts& host) {
   ErrorSink errors(c.file.string());
-  const auto line = [&](std::string_view section, std::string_view key) {
-    return c.source.line(section, key);
+  const auto where = [&](std::string_view section, std::string_view key) {
+    return c.source.position(section, key);
   };
   const std::string here =
       " on this machine (" + std::to_string(host.online_cpus) + " CPUs online)";
@@ -71,25 +71,25 @@ std::vector<BoardError> check_against_host(const BoardConfig& c, const HostFacts
   // A mock board runs wherever navbox builds; a linux board only on its own architecture.
   if (c.hal_port == HalPort::kLinux && !host.machine.empty() &&
       arch_of_machine(host.machine) != to_string(c.arch)) {
-    errors.add(line("board", "arch"), "arch = " + std::string(to_string(c.arch)) +
+    errors.add(where("board", "arch"), "arch = " + std::string(to_string(c.arch)) +
                                           " but this machine is " + host.machine +
                                           ": run the check on the board it describes");
   }
   if (c.cpu_count > host.online_cpus) {
-    errors.add(line("board", "cpu_count"), "cpu_count = " + std::to_string(c.cpu_count) +
+    errors.add(where("board", "cpu_count"), "cpu_count = " + std::to_string(c.cpu_count) +
                                                " but only " + std::to_string(host.online_cpus) +
                                                " CPUs are online" +
                                                " (offline CPUs, or the wrong board?)");
   }
   for (const ThreadConfig& t : c.threads) {
     if (t.cpu >= host.online_cpus) {
-      errors.add(line("thread." + t.name, "cpu"), "cpu " + std::to_string(t.cpu) + " of [thread." +
+      errors.add(where("thread." + t.name, "cpu"), "cpu " + std::to_string(t.cpu) + " of [thread." +
                                                       t.name + "] is not online" + here);
     }
   }
   for (const DaemonConfig& d : c.daemons) {
     if (d.cpu >= host.online_cpus) {
-      errors.add(line("daemon." + d.name, "cpu"), "cpu " + std::to_string(d.cpu) + " of [daemon." +
+      errors.add(where("daemon." + d.name, "cpu"), "cpu " + std::to_string(d.cpu) + " of [daemon." +
                                                       d.name + "] is not online" + here);
     }
   }
@@ -107,7 +107,7 @@ std::vector<BoardError> check_against_host(const BoardConfig& c, const HostFacts
           parse_cpu_list(read_text(host.root / "sys/devices/system/cpu/isolated"));
       for (const int cpu : c.isolated_cpus) {
         if (std::find(isolated.begin(), isolated.end(), cpu) == isolated.end()) {
-          errors.add(line("board", "isolated_cpus"),
+          errors.add(where("board", "isolated_cpus"),
                      "CPU " + std::to_string(cpu) +
                          " is not isolated on this machine: add isolcpus=" + std::to_string(cpu) +
                          " to the kernel command line");
@@ -116,37 +116,37 @@ std::vector<BoardError> check_against_host(const BoardConfig& c, const HostFacts
     }
     if (c.imu) {
       if (!exists(c.imu->spi_device)) {
-        errors.add(line("imu", "spi_device"),
+        errors.add(where("imu", "spi_device"),
                    "SPI device " + c.imu->spi_device +
                        " does not exist: enable spidev for the bus in the device tree");
       }
       if (c.imu->data_ready && !exists("/dev/" + c.imu->data_ready->chip)) {
-        errors.add(line("imu", "data_ready_gpio_chip"),
+        errors.add(where("imu", "data_ready_gpio_chip"),
                    "GPIO chip /dev/" + c.imu->data_ready->chip +
                        " does not exist (gpiodetect lists the chips)");
       }
     }
     if (c.trigger && !exists("/dev/" + c.trigger->gpio_chip)) {
-      errors.add(line("trigger", "gpio_chip"), "GPIO chip /dev/" + c.trigger->gpio_chip +
+      errors.add(where("trigger", "gpio_chip"), "GPIO chip /dev/" + c.trigger->gpio_chip +
                                                    " does not exist (gpiodetect lists the chips)");
     }
     if (c.can) {
       if (!exists(net(c.can->interface))) {
-        errors.add(line("can", "interface"),
+        errors.add(where("can", "interface"),
                    "CAN interface " + c.can->interface +
                        " does not exist (ip link show; load the controller's driver)");
       } else {
         const std::string type =
             read_text(host.root / net(c.can->interface).relative_path() / "type");
         if (!type.empty() && type.substr(0, type.find('\n')) != "280") {  // ARPHRD_CAN
-          errors.add(line("can", "interface"),
+          errors.add(where("can", "interface"),
                      "interface " + c.can->interface + " is not a CAN interface");
         }
       }
     }
   }
   if (!exists(net(c.dds.interface))) {
-    errors.add(line("dds", "interface"),
+    errors.add(where("dds", "interface"),
                "network interface " + c.dds.interface +
                    " for DDS does not exist on this machine (ip link show)");
   }

@@ -3,82 +3,78 @@
 // errors, 1 for a wrong command line.
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <string_view>
+#include <string>
 #include <vector>
 
 #include "hal/board/board.hpp"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: navbox-board-check [--host] [--quiet] <board dir>...\n"
-    "\n"
-    "Reads <board dir>/board.conf (e.g. boards/pc-sim) and checks it: syntax, known\n"
+constexpr const char* kDescription =
+    "Reads <board dir>/board.toml (e.g. boards/pc-sim) and checks it: TOML syntax, known\n"
     "sections and keys, types and units, and the board's consistency (thread\n"
     "priorities imu > trigger > filter > control, CPUs, stacks, periods, IMU limits,\n"
-    "toolchain file). Prints the parsed board, or every error as file:line: message.\n"
-    "\n"
-    "  --host   also check the board against this machine (online CPUs, architecture,\n"
-    "           isolated CPUs, SPI/GPIO device nodes, CAN and network interfaces);\n"
-    "           run it on the board itself\n"
-    "  --quiet  print errors only\n"
-    "  --help   this text\n"
-    "\n"
+    "toolchain file). Prints the parsed board, or every error as\n"
+    "file:line:column: message.";
+
+constexpr const char* kFooter =
     "Exit status: 0 all boards valid, 2 errors found, 1 bad command line.\n"
-    "The format is described in boards/README.md.\n";
+    "The format is described in boards/README.md.";
+
+struct Options {
+  bool host = false;
+  bool quiet = false;
+  std::vector<std::string> dirs;
+};
+
+/// Checks one board folder; prints the board (unless quiet) and its errors. True if valid.
+bool check_board(const std::string& dir, const Options& options, int online_cpus) {
+  auto result = navbox::board::load_board(std::filesystem::path(dir));
+  std::vector<navbox::board::BoardError> errors;
+  if (auto* board = std::get_if<navbox::board::BoardConfig>(&result)) {
+    if (options.host) errors = navbox::board::check_against_host(*board, online_cpus);
+    if (!options.quiet) std::fputs(navbox::board::describe(*board).c_str(), stdout);
+  } else {
+    errors = std::get<std::vector<navbox::board::BoardError>>(std::move(result));
+  }
+  for (const auto& e : errors) std::fprintf(stderr, "%s\n", navbox::board::format(e).c_str());
+  if (!errors.empty()) {
+    std::fprintf(stderr, "%s: %zu error(s)\n", dir.c_str(), errors.size());
+    return false;
+  }
+  if (!options.quiet) std::printf("%s: ok\n", dir.c_str());
+  return true;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool host = false;
-  bool quiet = false;
-  std::vector<std::string_view> dirs;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    if (arg == "--host") {
-      host = true;
-    } else if (arg == "--quiet") {
-      quiet = true;
-    } else if (arg.starts_with("-")) {
-      std::fprintf(stderr, "navbox-board-check: unknown option '%s' (see --help)\n", argv[i]);
-      return 1;
-    } else {
-      dirs.push_back(arg);
-    }
-  }
-  if (dirs.empty()) {
-    std::fputs(
-        "navbox-board-check: name at least one board folder, e.g. boards/pc-sim (see --help)\n",
-        stderr);
+  Options options;
+  CLI::App app(kDescription, "navbox-board-check");
+  app.get_formatter()->label("Usage", "usage");
+  app.footer(kFooter);
+  app.add_flag("--host", options.host,
+               "also check the board against this machine (online and isolated CPUs,\n"
+               "architecture, SPI/GPIO device nodes, CAN and network interfaces);\n"
+               "run it on the board itself");
+  app.add_flag("--quiet", options.quiet, "print errors only");
+  app.add_option("board-dir", options.dirs, "board folders, e.g. boards/pc-sim")
+      ->required()
+      ->type_name("DIR");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    (void)app.exit(error);
     return 1;
   }
 
   const long online = sysconf(_SC_NPROCESSORS_ONLN);
-  bool any_error = false;
-  for (const std::string_view dir : dirs) {
-    auto result = navbox::board::load_board(std::filesystem::path(dir));
-    std::vector<navbox::board::BoardError> errors;
-    if (auto* board = std::get_if<navbox::board::BoardConfig>(&result)) {
-      if (host)
-        errors =
-            navbox::board::check_against_host(*board, online > 0 ? static_cast<int>(online) : 1);
-      if (!quiet) std::fputs(navbox::board::describe(*board).c_str(), stdout);
-    } else {
-      errors = std::get<std::vector<navbox::board::BoardError>>(std::move(result));
-    }
-    for (const auto& e : errors) std::fprintf(stderr, "%s\n", navbox::board::format(e).c_str());
-    if (!errors.empty()) {
-      std::fprintf(stderr, "%.*s: %zu error(s)\n", static_cast<int>(dir.size()), dir.data(),
-                   errors.size());
-      any_error = true;
-    } else if (!quiet) {
-      std::printf("%.*s: ok\n", static_cast<int>(dir.size()), dir.data());
-    }
-  }
-  return any_error ? 2 : 0;
+  const int online_cpus = online > 0 ? static_cast<int>(online) : 1;
+  bool all_valid = true;
+  for (const std::string& dir : options.dirs) all_valid &= check_board(dir, options, online_cpus);
+  return all_valid ? 0 : 2;
 }

@@ -33,11 +33,11 @@ class RuleContext {
  public:
   RuleContext(const BoardConfig& c, const ParsedKeys& p, ErrorSink& e) : c_(c), p_(p), e_(e) {}
 
-  int line(std::string_view section, std::string_view key = {}) const {
-    return c_.source.line(section, key);
+  SourcePosition where(std::string_view section, std::string_view key = {}) const {
+    return c_.source.position(section, key);
   }
   bool ok(std::string_view section, std::string_view key) const { return p_.ok(section, key); }
-  void add(int at, std::string message) { e_.add(at, std::move(message)); }
+  void add(SourcePosition at, std::string message) { e_.add(at, std::move(message)); }
 
   std::vector<Use> uses() const {
     std::vector<Use> u;

@@ -2,35 +2,14 @@
 #include "hal/board/section_reader.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <cctype>
 #include <cmath>
 
 #include "hal/board/did_you_mean.hpp"
+#include "hal/board/toml_node.hpp"
 
 namespace navbox::board {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-std::optional<std::int64_t> parse_integer(std::string_view s) {
-  std::int64_t v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v, 10);
-  if (ec != std::errc{} || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
-}
-
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0.0;
-  const auto [ptr, ec] =
-      std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  if (ec != std::errc{} || ptr != s.data() + s.size() || s.empty() || !std::isfinite(v))
-    return std::nullopt;
-  return v;
-}
 
 /// "2MHz", "10 ms", "256k": a number followed by letters.
 bool looks_like_number_with_unit(std::string_view s) {
@@ -43,17 +22,23 @@ bool looks_like_number_with_unit(std::string_view s) {
   return i < s.size() && std::isalpha(static_cast<unsigned char>(s[i])) != 0;
 }
 
-std::vector<std::string_view> split_list(std::string_view s) {
-  std::vector<std::string_view> items;
-  std::size_t pos = 0;
-  while (true) {
-    const auto comma = s.find(',', pos);
-    items.push_back(trim(
-        s.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos)));
-    if (comma == std::string_view::npos) break;
-    pos = comma + 1;
+/// A finite integer or float.
+std::optional<double> finite_number(const toml::node& node) {
+  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = node.as_floating_point()) {
+    if (std::isfinite(f->get())) return f->get();
   }
-  return items;
+  return std::nullopt;
+}
+
+/// What a value is, for "expected ..., got <what>": its type, or "nan"/"inf" for a float.
+std::string what_it_is(const toml::node& node) {
+  if (node.is_floating_point()) return toml_text(node);
+  return std::string(type_words(node));
+}
+
+std::string range_text(std::int64_t min, std::int64_t max) {
+  return std::to_string(min) + ".." + std::to_string(max);
 }
 
 }  // namespace
@@ -73,173 +58,208 @@ std::string_view unit_of_key(std::string_view key) {
   return {};
 }
 
-SectionReader::SectionReader(const ConfSection& section, ErrorSink& errors, SourceMap& source)
-    : section_(section), errors_(errors), source_(source) {
-  source_.set(section_.name, {}, section_.line);
-  for (const ConfEntry& e : section_.entries) source_.set(section_.name, e.key, e.line);
+SectionReader::SectionReader(std::string name, const toml::table& table, ErrorSink& errors,
+                             SourceMap& source)
+    : name_(std::move(name)), table_(table), errors_(errors), source_(source) {
+  source_.set(name_, {}, position_of(table_.source()));
+  for (const auto& [key, value] : table_) source_.set(name_, key.str(), position_of(value.source()));
 }
 
 void SectionReader::known(std::string_view key) {
-  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
 }
 
-const ConfEntry* SectionReader::entry(std::string_view key, Need need) {
+const toml::node* SectionReader::entry(std::string_view key, Need need) {
   known(key);
-  for (const ConfEntry& e : section_.entries) {
-    if (e.key == key) return &e;
-  }
+  if (const toml::node* node = table_.get(key)) return node;
   if (need == Need::kRequired) {
-    errors_.add(section_.line, "missing key '" + std::string(key) + "' in [" + section_.name + "]");
+    errors_.add(position_of(table_.source()),
+                "missing key '" + std::string(key) + "' in [" + name_ + "]");
   }
   return nullptr;
 }
 
-bool SectionReader::has(std::string_view key) const {
-  return std::any_of(section_.entries.begin(), section_.entries.end(),
-                     [&](const ConfEntry& e) { return e.key == key; });
+bool SectionReader::has(std::string_view key) const { return table_.contains(key); }
+
+SourcePosition SectionReader::where(std::string_view key) const {
+  if (const toml::node* node = table_.get(key)) return position_of(node->source());
+  return position_of(table_.source());
 }
 
-int SectionReader::line(std::string_view key) const {
-  for (const ConfEntry& e : section_.entries) {
-    if (e.key == key) return e.line;
-  }
-  return section_.line;
+std::string SectionReader::setting(std::string_view key, const toml::node& value) const {
+  return "'" + std::string(key) + " = " + toml_text(value) + "' in [" + name_ + "]";
 }
 
-void SectionReader::bad_value(const ConfEntry& e, std::string_view expected) {
-  std::string message = "'" + e.key + " = " + e.value + "' in [" + section_.name + "]: expected " +
-                        std::string(expected);
-  const std::string_view unit = unit_of_key(e.key);
+void SectionReader::bad_type(std::string_view key, const toml::node& value,
+                             std::string_view expected, std::string_view got) {
+  std::string message = setting(key, value) + ": expected " + std::string(expected);
+  const std::string_view unit = unit_of_key(key);
   if (!unit.empty()) message += " in " + std::string(unit);
-  if (looks_like_number_with_unit(e.value)) {
-    message += "; units belong in the key name, write the plain number";
+  message += ", got " + std::string(got);
+  const toml::node* shown = &value;
+  if (const auto* a = value.as_array()) {
+    const auto text_item = std::find_if(a->begin(), a->end(), [](const toml::node& n) {
+      return n.is_string() && looks_like_number_with_unit(n.as_string()->get());
+    });
+    if (text_item != a->end()) shown = &*text_item;
   }
-  errors_.add(e.line, std::move(message));
+  if (const auto* s = shown->as_string(); s && looks_like_number_with_unit(s->get())) {
+    message += "; units belong in the key name, write the plain number";
+  } else if (value.is_string() && expected.find("an integer") != std::string_view::npos) {
+    message += " (a number has no quotes)";
+  }
+  errors_.add(position_of(value.source()), std::move(message));
 }
 
-void SectionReader::bad_word(const ConfEntry& e, std::span<const std::string_view> names) {
+void SectionReader::bad_word(std::string_view key, const std::string& given,
+                             std::span<const std::string_view> names) {
   std::string list;
   for (std::size_t i = 0; i < names.size(); ++i) {
     list += (i == 0 ? "" : (i + 1 == names.size() ? " or " : ", "));
     list += names[i];
   }
-  errors_.add(e.line, "unknown value '" + e.value + "' for '" + e.key + "' in [" + section_.name +
-                          "]: expected " + list + did_you_mean(e.value, names));
+  errors_.add(where(key), "unknown value '" + given + "' for '" + std::string(key) + "' in [" +
+                              name_ + "]: expected " + list + did_you_mean(given, names));
 }
 
 std::optional<std::string> SectionReader::text(std::string_view key, Need need) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
-  return e->value;
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  if (const auto* s = node->as_string()) return s->get();
+  bad_type(key, *node, "a string in quotes", type_words(*node));
+  return std::nullopt;
 }
 
 std::optional<std::int64_t> SectionReader::integer(std::string_view key, Need need,
                                                    std::int64_t min, std::int64_t max) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
-  const auto v = parse_integer(e->value);
-  if (!v) {
-    bad_value(*e, "an integer");
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  const auto* i = node->as_integer();
+  if (!i) {
+    bad_type(key, *node, "an integer", what_it_is(*node));
     return std::nullopt;
   }
-  if (*v < min || *v > max) {
-    errors_.add(e->line, "'" + e->key + " = " + e->value + "' in [" + section_.name +
-                             "] is out of range " + std::to_string(min) + ".." +
-                             std::to_string(max));
+  if (i->get() < min || i->get() > max) {
+    errors_.add(position_of(node->source()),
+                setting(key, *node) + " is out of range " + range_text(min, max));
     return std::nullopt;
   }
-  return v;
+  return i->get();
 }
 
 std::optional<double> SectionReader::number(std::string_view key, Need need) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
-  const auto v = parse_number(e->value);
-  if (!v) {
-    bad_value(*e, "a decimal number");
-    return std::nullopt;
-  }
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  const auto v = finite_number(*node);
+  if (!v) bad_type(key, *node, "a decimal number", what_it_is(*node));
   return v;
 }
 
 std::optional<int> SectionReader::cpu(std::string_view key, Need need) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
-  if (e->value == "any") return -1;
-  const auto v = parse_integer(e->value);
-  if (!v || *v < 0 || *v > 1023) {
-    bad_value(*e, "a CPU index (0, 1, ...) or 'any'");
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  if (const auto* s = node->as_string(); s && s->get() == "any") return -1;
+  const auto* i = node->as_integer();
+  if (!i || i->get() < 0 || i->get() > 1023) {
+    bad_type(key, *node, "a CPU index (0, 1, ...) or \"any\"",
+             i ? "an integer out of range 0..1023" : what_it_is(*node));
     return std::nullopt;
   }
-  return static_cast<int>(*v);
+  return static_cast<int>(i->get());
 }
 
 std::optional<std::vector<std::int64_t>> SectionReader::integer_list(std::string_view key,
                                                                      Need need, std::int64_t min,
                                                                      std::int64_t max) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  const std::string expected =
+      "an array of integers " + range_text(min, max) + " ([] for none)";
+  const auto* array = node->as_array();
+  if (!array) {
+    bad_type(key, *node, expected, type_words(*node));
+    return std::nullopt;
+  }
   std::vector<std::int64_t> values;
-  if (e->value == "none") return values;
-  for (const std::string_view item : split_list(e->value)) {
-    const auto v = parse_integer(item);
-    if (!v || *v < min || *v > max) {
-      bad_value(*e, "a comma list of integers " + std::to_string(min) + ".." + std::to_string(max) +
-                        " or 'none'");
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const toml::node& item = *array->get(k);
+    const auto* i = item.as_integer();
+    if (!i || i->get() < min || i->get() > max) {
+      bad_type(key, *node, expected,
+               "element " + std::to_string(k + 1) + " " +
+                   (i ? toml_text(item) + " out of range" : what_it_is(item)));
       return std::nullopt;
     }
-    if (std::find(values.begin(), values.end(), *v) != values.end()) {
-      errors_.add(e->line, "'" + e->key + "' in [" + section_.name + "] lists " +
-                               std::to_string(*v) + " twice");
+    if (std::find(values.begin(), values.end(), i->get()) != values.end()) {
+      errors_.add(position_of(node->source()), "'" + std::string(key) + "' in [" + name_ +
+                                                   "] lists " + std::to_string(i->get()) +
+                                                   " twice");
       return std::nullopt;
     }
-    values.push_back(*v);
+    values.push_back(i->get());
   }
   return values;
 }
 
 std::optional<std::vector<double>> SectionReader::numbers(std::string_view key, Need need,
                                                           std::size_t count) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  const std::string expected = "an array of " + std::to_string(count) + " decimal numbers";
+  const auto* array = node->as_array();
+  if (!array) {
+    bad_type(key, *node, expected, type_words(*node));
+    return std::nullopt;
+  }
   std::vector<double> values;
-  for (const std::string_view item : split_list(e->value)) {
-    const auto v = parse_number(item);
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const toml::node& item = *array->get(k);
+    const auto v = finite_number(item);
     if (!v) {
-      bad_value(*e, "a comma list of " + std::to_string(count) + " decimal numbers");
+      bad_type(key, *node, expected, "element " + std::to_string(k + 1) + " " + what_it_is(item));
       return std::nullopt;
     }
     values.push_back(*v);
   }
   if (values.size() != count) {
-    errors_.add(e->line, "'" + e->key + "' in [" + section_.name + "] needs " +
-                             std::to_string(count) + " comma-separated numbers, got " +
-                             std::to_string(values.size()));
+    errors_.add(position_of(node->source()), "'" + std::string(key) + "' in [" + name_ +
+                                                 "] needs an array of " + std::to_string(count) +
+                                                 " numbers, got " + std::to_string(values.size()));
     return std::nullopt;
   }
   return values;
 }
 
 std::optional<std::vector<std::string>> SectionReader::text_list(std::string_view key, Need need) {
-  const ConfEntry* e = entry(key, need);
-  if (!e) return std::nullopt;
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  constexpr std::string_view kExpected = "an array of names without spaces ([] for none)";
+  const auto* array = node->as_array();
+  if (!array) {
+    bad_type(key, *node, kExpected, type_words(*node));
+    return std::nullopt;
+  }
   std::vector<std::string> values;
-  if (e->value == "none") return values;
-  for (const std::string_view item : split_list(e->value)) {
-    if (item.empty() || item.find_first_of(" \t") != std::string_view::npos) {
-      bad_value(*e, "a comma list of names without spaces, or 'none'");
+  for (std::size_t k = 0; k < array->size(); ++k) {
+    const toml::node& item = *array->get(k);
+    const auto* s = item.as_string();
+    if (!s || s->get().empty() || s->get().find_first_of(" \t") != std::string::npos) {
+      bad_type(key, *node, kExpected,
+               "element " + std::to_string(k + 1) + " " +
+                   (s ? std::string("with a space or empty") : what_it_is(item)));
       return std::nullopt;
     }
-    values.emplace_back(item);
+    values.push_back(s->get());
   }
   return values;
 }
 
 void SectionReader::finish() {
-  for (const ConfEntry& e : section_.entries) {
-    if (std::find(known_.begin(), known_.end(), e.key) != known_.end()) continue;
-    errors_.add(e.line, "unknown key '" + e.key + "' in [" + section_.name + "]" +
-                            did_you_mean(e.key, known_));
+  const std::vector<std::string_view> candidates(known_.begin(), known_.end());
+  for (const auto& [key, value] : table_) {
+    if (std::find(known_.begin(), known_.end(), key.str()) != known_.end()) continue;
+    errors_.add(position_of(key.source()), "unknown key '" + std::string(key.str()) + "' in [" +
+                                               name_ + "]" + did_you_mean(key.str(), candidates));
   }
 }
 

@@ -22,14 +22,14 @@ class ThreadRules : public rules::RuleContext {
     std::vector<std::string_view> missing;
     for (const Use& u : all) {
       if (!thread_of(u)) {
-        add(line(u.section, "thread"),
+        add(where(u.section, "thread"),
             "thread '" + *u.thread + "' named in [" + std::string(u.section) +
                 "] is not defined: add a [thread." + *u.thread + "] section");
         missing.push_back(*u.thread);
       }
       for (const Use& other : all) {
         if (&other < &u && *other.thread == *u.thread) {
-          add(line(u.section, "thread"),
+          add(where(u.section, "thread"),
               "thread '" + *u.thread + "' serves both [" + std::string(other.section) + "] and [" +
                   std::string(u.section) + "]: each needs its own thread");
         }
@@ -39,11 +39,11 @@ class ThreadRules : public rules::RuleContext {
       const bool used =
           std::any_of(all.begin(), all.end(), [&](const Use& u) { return *u.thread == t.name; });
       if (!used) {
-        add(line(tsec(t)),
+        add(where(tsec(t)),
             "[thread." + t.name + "] is not used by any section" + did_you_mean(t.name, missing));
       }
       if (t.name.size() > 15) {  // TASK_COMM_LEN - 1: pthread_setname_np refuses longer names
-        add(line(tsec(t)), "thread name '" + t.name +
+        add(where(tsec(t)), "thread name '" + t.name +
                                "' is longer than the 15 characters Linux keeps for a thread");
       }
     }
@@ -55,12 +55,12 @@ class ThreadRules : public rules::RuleContext {
       const ThreadConfig* t = thread_of(u);
       if (!t || !ok(tsec(*t), "priority")) continue;
       if (u.real_time && (t->priority < 1 || t->priority > 99)) {
-        add(line(tsec(*t), "priority"), "priority " + std::to_string(t->priority) + " of [thread." +
+        add(where(tsec(*t), "priority"), "priority " + std::to_string(t->priority) + " of [thread." +
                                             t->name +
                                             "] is out of range 1..99 (SCHED_FIFO); this thread " +
                                             std::string(u.function) + " and is real-time");
       } else if (!u.real_time && t->priority != 0) {
-        add(line(tsec(*t), "priority"),
+        add(where(tsec(*t), "priority"),
             "priority " + std::to_string(t->priority) + " of [thread." + t->name +
                 "]: the thread that talks DDS is not real-time, its priority must be "
                 "0 (SCHED_OTHER)");
@@ -76,7 +76,7 @@ class ThreadRules : public rules::RuleContext {
       const ThreadConfig* t = thread_of(*it);
       if (!t || !ok(tsec(*t), "priority") || t->priority < 1 || t->priority > 99) continue;
       if (above && t->priority >= above->priority) {
-        add(line(tsec(*t), "priority"),
+        add(where(tsec(*t), "priority"),
             "priority " + std::to_string(t->priority) + " of [thread." + t->name +
                 "] must be below the " + std::to_string(above->priority) + " of [thread." +
                 above->name + "]: the order is imu > trigger > filter > control");
@@ -87,10 +87,10 @@ class ThreadRules : public rules::RuleContext {
 
   void cpu(int value, std::string_view section, bool any_allowed, std::string_view what) {
     if (value == -1 && !any_allowed) {
-      add(line(section, "cpu"), "'cpu = any' in [" + std::string(section) +
+      add(where(section, "cpu"), "'cpu = \"any\"' in [" + std::string(section) +
                                     "]: " + std::string(what) + " must be pinned to one CPU");
     } else if (value >= c_.cpu_count && ok("board", "cpu_count")) {
-      add(line(section, "cpu"),
+      add(where(section, "cpu"),
           "cpu " + std::to_string(value) + " in [" + std::string(section) +
               "] does not exist on this board (cpu_count = " + std::to_string(c_.cpu_count) +
               ": CPUs 0.." + std::to_string(c_.cpu_count - 1) + ")");
@@ -109,14 +109,14 @@ class ThreadRules : public rules::RuleContext {
     if (!ok("board", "cpu_count")) return;
     for (const int i : c_.isolated_cpus) {
       if (i >= c_.cpu_count) {
-        add(line("board", "isolated_cpus"), "isolated cpu " + std::to_string(i) +
+        add(where("board", "isolated_cpus"), "isolated cpu " + std::to_string(i) +
                                                 " does not exist on this board "
                                                 "(cpu_count = " +
                                                 std::to_string(c_.cpu_count) + ")");
       }
     }
     if (static_cast<int>(c_.isolated_cpus.size()) >= c_.cpu_count && !c_.isolated_cpus.empty()) {
-      add(line("board", "isolated_cpus"),
+      add(where("board", "isolated_cpus"),
           "all CPUs are isolated: leave at least one for Linux and the daemons");
     }
   }
@@ -126,7 +126,7 @@ class ThreadRules : public rules::RuleContext {
     const std::size_t minimum = min_stack_bytes(c_.arch);
     for (const ThreadConfig& t : c_.threads) {
       if (!ok(tsec(t), "stack_bytes")) continue;
-      const int at = line(tsec(t), "stack_bytes");
+      const SourcePosition at = where(tsec(t), "stack_bytes");
       const std::string what =
           "stack_bytes " + std::to_string(t.stack_bytes) + " of [thread." + t.name + "]";
       if (t.stack_bytes < minimum) {
@@ -146,7 +146,7 @@ class ThreadRules : public rules::RuleContext {
   void periods() {
     for (const ThreadConfig& t : c_.threads) {
       if (ok(tsec(t), "period_s") && !(t.period_s > 0.0)) {
-        add(line(tsec(t), "period_s"),
+        add(where(tsec(t), "period_s"),
             "period_s " + num(t.period_s) + " of [thread." + t.name + "] must be positive");
       }
     }
@@ -157,7 +157,7 @@ class ThreadRules : public rules::RuleContext {
       const bool has_period = c_.source.line(tsec(*t), "period_s") != c_.source.line(tsec(*t));
       if (u.section == "trigger") {
         if (has_period) {
-          add(line(tsec(*t), "period_s"), "[thread." + t->name +
+          add(where(tsec(*t), "period_s"), "[thread." + t->name +
                                               "] captures camera triggers and is driven by GPIO "
                                               "edges: remove period_s");
         }
@@ -165,7 +165,7 @@ class ThreadRules : public rules::RuleContext {
       }
       if (u.section == "dds") continue;  // the link thread may poll, or not
       if (!has_period) {
-        add(line(tsec(*t)), "missing key 'period_s' in [thread." + t->name + "]: the thread " +
+        add(where(tsec(*t)), "missing key 'period_s' in [thread." + t->name + "]: the thread " +
                                 std::string(u.function) + " periodically");
         continue;
       }
@@ -175,7 +175,7 @@ class ThreadRules : public rules::RuleContext {
     if (c_.imu && ok("imu", "sample_rate_hz") && c_.imu->sample_rate_hz > 0.0) {
       const double expected = 1.0 / c_.imu->sample_rate_hz;
       if (std::abs(imu_thread->period_s - expected) > 1e-9 * expected) {
-        add(line(tsec(*imu_thread), "period_s"),
+        add(where(tsec(*imu_thread), "period_s"),
             "period_s " + num(imu_thread->period_s) + " of [thread." + imu_thread->name +
                 "] does not match the IMU's sample_rate_hz " + num(c_.imu->sample_rate_hz) +
                 " (expected " + num(expected) + " s: one sample per wake-up)");
@@ -185,7 +185,7 @@ class ThreadRules : public rules::RuleContext {
       const ThreadConfig* t = thread_of(u);
       if (!t || t == imu_thread || (u.section != "filter" && u.section != "can")) continue;
       if (ok(tsec(*t), "period_s") && t->period_s > 0.0 && t->period_s < imu_thread->period_s) {
-        add(line(tsec(*t), "period_s"), "period_s " + num(t->period_s) + " of [thread." + t->name +
+        add(where(tsec(*t), "period_s"), "period_s " + num(t->period_s) + " of [thread." + t->name +
                                             "] is shorter than the IMU period " +
                                             num(imu_thread->period_s) +
                                             " s: it would run without new IMU data");
