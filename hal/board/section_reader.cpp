@@ -31,10 +31,17 @@ std::optional<double> finite_number(const toml::node& node) {
   return std::nullopt;
 }
 
-/// What a value is, for "expected ..., got <what>": its type, or "nan"/"inf" for a float.
+/// What a value is, for "expected ..., got <what>": its type, or "nan"/"inf" for such a float.
 std::string what_it_is(const toml::node& node) {
-  if (node.is_floating_point()) return toml_text(node);
+  if (const auto* f = node.as_floating_point(); f && !std::isfinite(f->get())) {
+    return toml_text(node);
+  }
   return std::string(type_words(node));
+}
+
+/// "<what> as element <k + 1>", for a bad element k of an array.
+std::string element_words(std::string_view what, std::size_t k) {
+  return std::string(what) + " as element " + std::to_string(k + 1);
 }
 
 std::string range_text(std::int64_t min, std::int64_t max) {
@@ -186,8 +193,7 @@ std::optional<std::vector<std::int64_t>> SectionReader::integer_list(std::string
     const auto* i = item.as_integer();
     if (!i || i->get() < min || i->get() > max) {
       bad_type(key, *node, expected,
-               "element " + std::to_string(k + 1) + " " +
-                   (i ? toml_text(item) + " out of range" : what_it_is(item)));
+               element_words(i ? toml_text(item) + " (out of range)" : what_it_is(item), k));
       return std::nullopt;
     }
     if (std::find(values.begin(), values.end(), i->get()) != values.end()) {
@@ -216,7 +222,7 @@ std::optional<std::vector<double>> SectionReader::numbers(std::string_view key, 
     const toml::node& item = *array->get(k);
     const auto v = finite_number(item);
     if (!v) {
-      bad_type(key, *node, expected, "element " + std::to_string(k + 1) + " " + what_it_is(item));
+      bad_type(key, *node, expected, element_words(what_it_is(item), k));
       return std::nullopt;
     }
     values.push_back(*v);
@@ -245,8 +251,7 @@ std::optional<std::vector<std::string>> SectionReader::text_list(std::string_vie
     const auto* s = item.as_string();
     if (!s || s->get().empty() || s->get().find_first_of(" \t") != std::string::npos) {
       bad_type(key, *node, kExpected,
-               "element " + std::to_string(k + 1) + " " +
-                   (s ? std::string("with a space or empty") : what_it_is(item)));
+               element_words(s ? "a name with a space, or empty," : what_it_is(item), k));
       return std::nullopt;
     }
     values.push_back(s->get());

@@ -1,6 +1,7 @@
 // Helpers for the board-file tests: a temporary project (boards/<name>/ and
-// toolchains/ under a fresh temp folder), a valid base board, and edits of
-// one key that return the line they touched, so tests can check line numbers.
+// toolchains/ under a fresh temp folder), a valid base board in TOML, and
+// edits of one key that return the line they touched, so tests can check line
+// numbers. Values are written as TOML: strings in quotes (quoted("rt")).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,56 +23,56 @@ namespace fs = std::filesystem;
 /// A valid role = rt board on the mock port (what every error test starts from).
 inline constexpr std::string_view kBaseBoard = R"(# test board
 [board]
-name = t
-description = test board
-role = rt
-arch = x86_64
-toolchain = host
+name = "t"
+description = "test board"
+role = "rt"
+arch = "x86_64"
+toolchain = "host"
 cpu_count = 2
-hal_port = mock
+hal_port = "mock"
 
 [imu]
-driver = adis164xx
-model = adis16407
-spi_device = mock
+driver = "adis164xx"
+model = "adis16407"
+spi_device = "mock"
 spi_mode = 3
 spi_speed_hz = 2000000
-sample_clock = external
+sample_clock = "external"
 sample_rate_hz = 1000
-data_ready_gpio_chip = none
-thread = imu
+data_ready_gpio_chip = "none"
+thread = "imu"
 
 [trigger]
-gpio_chip = mock
-gpio_lines = 0
-edge = rising
+gpio_chip = "mock"
+gpio_lines = [0]
+edge = "rising"
 camera_rate_hz = 14.6
 debounce_us = 0
-thread = trigger
+thread = "trigger"
 
 [can]
-interface = mock
+interface = "mock"
 bitrate_bps = 1000000
-driver = autopilot_can
-thread = control
+driver = "autopilot_can"
+thread = "control"
 
 [dds]
 domain_id = 0
-interface = lo
-peers = 127.0.0.1
-thread = link
+interface = "lo"
+peers = ["127.0.0.1"]
+thread = "link"
 
 [filter]
-scalar = double
+scalar = "double"
 max_clones = 12
 max_keyframes = 5
 odometry_max_delay_s = 0.3
 max_updates_per_cycle = 4
-thread = filter
+thread = "filter"
 
 [camera]
-p_body_cam_m = 0.1, 0, 0
-q_body_cam_wxyz = 0.5, -0.5, 0.5, -0.5
+p_body_cam_m = [0.1, 0, 0]
+q_body_cam_wxyz = [0.5, -0.5, 0.5, -0.5]
 
 [thread.imu]
 priority = 80
@@ -98,9 +99,12 @@ period_s = 0.01
 
 [thread.link]
 priority = 0
-cpu = any
+cpu = "any"
 stack_bytes = 262144
 )";
+
+/// A TOML string: "rt" for rt.
+inline std::string quoted(std::string_view text) { return "\"" + std::string(text) + "\""; }
 
 /// Board text with line-addressed edits.
 class BoardText {
@@ -189,7 +193,15 @@ class TempProject {
   fs::path write_board(const std::string& name, const std::string& text) const {
     const fs::path dir = root_ / "boards" / name;
     fs::create_directories(dir);
-    std::ofstream(dir / "board.conf", std::ios::binary) << text;
+    std::ofstream(dir / "board.toml", std::ios::binary) << text;
+    return dir;
+  }
+  /// A folder with only a file of another name (board.conf).
+  fs::path write_board_as(const std::string& name, const std::string& file_name,
+                          const std::string& text) const {
+    const fs::path dir = root_ / "boards" / name;
+    fs::create_directories(dir);
+    std::ofstream(dir / file_name, std::ios::binary) << text;
     return dir;
   }
   void write_file(const std::string& relative, const std::string& text) const {
@@ -212,6 +224,16 @@ inline std::string dump(const std::vector<BoardError>& errors) {
   std::string s;
   for (const auto& e : errors) s += format(e) + "\n";
   return s;
+}
+
+/// True if some error is at line and column and contains text.
+inline bool has_error_at(const std::vector<BoardError>& errors, int line, int column,
+                         std::string_view text) {
+  for (const auto& e : errors) {
+    if (e.line == line && e.column == column && e.message.find(text) != std::string::npos)
+      return true;
+  }
+  return false;
 }
 
 /// True if some error is at line and contains text.

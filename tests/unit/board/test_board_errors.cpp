@@ -5,7 +5,7 @@
 #include <random>
 
 #include "board_test_util.hpp"
-#include "hal/board/conf_file.hpp"
+#include "hal/board/board_file.hpp"
 
 namespace navbox::board::test {
 namespace {
@@ -35,8 +35,11 @@ TEST_F(BoardErrors, UnknownSectionWithDidYouMean) {
 
 TEST_F(BoardErrors, ThreadSectionNeedsAName) {
   t_.append("[thread]");
+  t_.append("priority = 80");
   const int line = t_.line_count();
-  EXPECT_ERROR(load(t_), line, "unknown section [thread]");
+  EXPECT_ERROR(load(t_), line,
+               "'priority' in [thread] is not a thread: its keys belong in a [thread.<name>] "
+               "section (e.g. [thread.imu])");
 }
 
 TEST_F(BoardErrors, UnknownKeyWithDidYouMeanFormatsAsFileLineMessage) {
@@ -48,31 +51,31 @@ TEST_F(BoardErrors, UnknownKeyWithDidYouMeanFormatsAsFileLineMessage) {
   bool formatted = false;
   for (const auto& error : e) {
     const std::string f = format(error);
-    formatted |= f.ends_with("/boards/t/board.conf:" + std::to_string(line) +
-                             ": unknown key 'prio' in [thread.imu] (did you mean 'priority'?)");
+    formatted |= f.ends_with("/boards/t/board.toml:" + std::to_string(line) +
+                             ":1: unknown key 'prio' in [thread.imu] (did you mean 'priority'?)");
   }
   EXPECT_TRUE(formatted) << dump(e);
   EXPECT_EQ(e.size(), 2u) << "no cascade of follow-up errors:\n" << dump(e);
 }
 
-TEST_F(BoardErrors, DuplicateKey) {
-  const int first = t_.key("thread.imu", "cpu");
+TEST_F(BoardErrors, DuplicateKeyIsATomlError) {
   t_.append("cpu = 0");  // the file ends inside [thread.link]
   const int line = t_.line_count();
   const auto e = load(t_);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
   EXPECT_ERROR(e, line,
-               "duplicate key 'cpu' in [thread.link] (first at line " +
-                   std::to_string(t_.key("thread.link", "cpu")) + ")");
-  (void)first;
+               "cannot redefine existing string 'cpu'; each key and each [section] may appear "
+               "only once: keep one");
+  EXPECT_GT(e[0].column, 0);
 }
 
-TEST_F(BoardErrors, DuplicateSection) {
+TEST_F(BoardErrors, DuplicateSectionIsATomlError) {
   t_.append("[imu]");
   const int line = t_.line_count();
   t_.append("spi_mode = 3");
   const auto e = load(t_);
-  EXPECT_ERROR(e, line,
-               "duplicate section [imu] (first at line " + std::to_string(t_.section("imu")) + ")");
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_TRUE(has_error_at(e, line, 1, "cannot redefine existing table 'imu'")) << dump(e);
 }
 
 TEST_F(BoardErrors, MissingRequiredKey) {
@@ -89,24 +92,71 @@ TEST_F(BoardErrors, MissingRequiredSection) {
 }
 
 TEST_F(BoardErrors, IntegerWithUnitInValue) {
-  const int line = t_.set("imu", "spi_speed_hz", "2MHz");
-  const auto e = load(t_);
-  EXPECT_ERROR(
-      e, line,
-      "'spi_speed_hz = 2MHz' in [imu]: expected an integer in Hz; units belong in the key name");
+  const int line = t_.set("imu", "spi_speed_hz", quoted("2MHz"));
+  auto e = load(t_);
+  EXPECT_ERROR(e, line,
+               "'spi_speed_hz = \"2MHz\"' in [imu]: expected an integer in Hz, got a string; units "
+               "belong in the key name, write the plain number");
   EXPECT_EQ(e.size(), 1u) << dump(e);
+  t_.set("imu", "spi_speed_hz", "2MHz");  // not TOML at all
+  e = load(t_);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_TRUE(has_error_at(e, line, 16, "could not determine value type; a string needs quotes"))
+      << dump(e);
+}
+
+TEST_F(BoardErrors, ValueOfTheWrongTomlType) {
+  const int priority = t_.set("thread.imu", "priority", quoted("80"));
+  const int stack = t_.set("thread.imu", "stack_bytes", "262144.0");
+  const int period = t_.set("thread.imu", "period_s", "[0.001]");
+  const int name = t_.set("board", "description", "42");
+  const int scalar = t_.set("filter", "scalar", "true");
+  const auto e = load(t_);
+  EXPECT_ERROR(e, priority,
+               "'priority = \"80\"' in [thread.imu]: expected an integer, got a string (a number "
+               "has no quotes)");
+  EXPECT_ERROR(e, stack,
+               "'stack_bytes = 262144' in [thread.imu]: expected an integer in bytes, got a float");
+  EXPECT_ERROR(e, period,
+               "'period_s = [0.001]' in [thread.imu]: expected a decimal number in seconds, got an "
+               "array");
+  EXPECT_ERROR(e, name, "'description = 42' in [board]: expected a string in quotes, got an integer");
+  EXPECT_ERROR(e, scalar, "'scalar = true' in [filter]: expected a string in quotes, got a boolean");
+}
+
+TEST_F(BoardErrors, ValueErrorsNameTheColumnOfTheValue) {
+  const int line = t_.set("imu", "spi_mode", "7");
+  const auto e = load(t_);
+  EXPECT_TRUE(has_error_at(e, line, 12, "'spi_mode = 7' in [imu] is out of range 0..3")) << dump(e);
+  bool formatted = false;
+  for (const auto& error : e) {
+    formatted |= format(error).ends_with("/boards/t/board.toml:" + std::to_string(line) +
+                                         ":12: 'spi_mode = 7' in [imu] is out of range 0..3");
+  }
+  EXPECT_TRUE(formatted) << dump(e);
+}
+
+TEST_F(BoardErrors, IntegersOutOfTheirRange) {
+  const int domain = t_.set("dds", "domain_id", "233");
+  const int mode = t_.set("imu", "spi_mode", "-1");
+  const auto e = load(t_);
+  EXPECT_ERROR(e, domain, "'domain_id = 233' in [dds] is out of range 0..232");
+  EXPECT_ERROR(e, mode, "'spi_mode = -1' in [imu] is out of range 0..3");
 }
 
 TEST_F(BoardErrors, NumberOfTheWrongType) {
-  const int line = t_.set("thread.filter", "period_s", "10ms");
+  const int line = t_.set("thread.filter", "period_s", quoted("10ms"));
   const auto e = load(t_);
-  EXPECT_ERROR(e, line, "expected a decimal number in seconds; units belong in the key name");
+  EXPECT_ERROR(e, line,
+               "expected a decimal number in seconds, got a string; units belong in the key name");
   const int nan_line = t_.set("thread.control", "period_s", "nan");
-  EXPECT_ERROR(load(t_), nan_line, "expected a decimal number in seconds");
+  EXPECT_ERROR(load(t_), nan_line, "expected a decimal number in seconds, got nan");
+  t_.set("thread.control", "period_s", "-inf");
+  EXPECT_ERROR(load(t_), nan_line, "expected a decimal number in seconds, got -inf");
 }
 
 TEST_F(BoardErrors, UnknownWordWithDidYouMean) {
-  const int line = t_.set("trigger", "edge", "raising");
+  const int line = t_.set("trigger", "edge", quoted("raising"));
   const auto e = load(t_);
   EXPECT_ERROR(
       e, line,
@@ -148,15 +198,19 @@ TEST_F(BoardErrors, CpuBeyondTheBoardsCpuCount) {
   const auto e = load(t_);
   EXPECT_ERROR(e, line,
                "cpu 2 in [thread.imu] does not exist on this board (cpu_count = 2: CPUs 0..1)");
-  const int iso = t_.add("board", "isolated_cpus = 1, 5");
+  const int iso = t_.add("board", "isolated_cpus = [1, 5]");
   EXPECT_ERROR(load(t_), iso, "isolated cpu 5 does not exist on this board");
 }
 
 TEST_F(BoardErrors, RealTimeThreadMustBePinned) {
-  const int line = t_.set("thread.filter", "cpu", "any");
+  const int line = t_.set("thread.filter", "cpu", quoted("any"));
   const auto e = load(t_);
   EXPECT_ERROR(e, line,
-               "'cpu = any' in [thread.filter]: a real-time thread must be pinned to one CPU");
+               "'cpu = \"any\"' in [thread.filter]: a real-time thread must be pinned to one CPU");
+  t_.set("thread.filter", "cpu", quoted("all"));
+  EXPECT_ERROR(load(t_), line,
+               "'cpu = \"all\"' in [thread.filter]: expected a CPU index (0, 1, ...) or \"any\", got "
+               "a string");
 }
 
 TEST_F(BoardErrors, StackBelowTheMinimum) {
@@ -170,8 +224,8 @@ TEST_F(BoardErrors, StackBelowTheMinimum) {
 
 TEST_F(BoardErrors, StackMinimumDependsOnTheArchitecture) {
   project_.write_file("toolchains/a64.cmake", "set(CMAKE_SYSTEM_PROCESSOR aarch64)\n");
-  t_.set("board", "arch", "aarch64");
-  t_.set("board", "toolchain", "toolchains/a64.cmake");
+  t_.set("board", "arch", quoted("aarch64"));
+  t_.set("board", "toolchain", quoted("toolchains/a64.cmake"));
   const int line = t_.set("thread.trigger", "stack_bytes", "65536");
   EXPECT_ERROR(load(t_), line,
                "stack_bytes 65536 of [thread.trigger] is below the minimum 131072 for aarch64");
@@ -204,13 +258,13 @@ TEST_F(BoardErrors, ImuThreadPeriodMustMatchTheSampleRate) {
 }
 
 TEST_F(BoardErrors, ImuRateAboveTheAdisMaximum) {
-  t_.set("imu", "sample_clock", "internal");
+  t_.set("imu", "sample_clock", quoted("internal"));
   const int line = t_.key("imu", "sample_rate_hz");
   EXPECT_ERROR(
       load(t_), line,
       "sample_rate_hz 1000 exceeds the ADIS16407's internal sample clock (819.2 Hz at most; "
       "an external sample clock allows up to 1100 Hz)");
-  t_.set("imu", "sample_clock", "external");
+  t_.set("imu", "sample_clock", quoted("external"));
   t_.set("imu", "sample_rate_hz", "1200");
   t_.set("thread.imu", "period_s", "0.000833333333333333");
   EXPECT_ERROR(load(t_), line,
@@ -218,14 +272,14 @@ TEST_F(BoardErrors, ImuRateAboveTheAdisMaximum) {
 }
 
 TEST_F(BoardErrors, ImuRateTheInternalClockCannotGive) {
-  t_.set("imu", "sample_clock", "internal");
+  t_.set("imu", "sample_clock", quoted("internal"));
   const int line = t_.set("imu", "sample_rate_hz", "700");
   EXPECT_ERROR(load(t_), line,
                "sample_rate_hz 700 is not a rate the ADIS16407's internal clock gives");
 }
 
 TEST_F(BoardErrors, ImuExternalClockUnsupportedOnTheAdis16470) {
-  t_.set("imu", "model", "adis16470");
+  t_.set("imu", "model", quoted("adis16470"));
   const int line = t_.key("imu", "sample_clock");
   EXPECT_ERROR(load(t_), line,
                "sample_clock = external is not supported for the ADIS16470 by navbox");
@@ -241,7 +295,7 @@ TEST_F(BoardErrors, ImuSpiClockAndMode) {
   // 102.4 Hz is SMPL_PRD N_S = 15: low-power mode, SCLK <= 300 kHz.
   t_.set("imu", "spi_mode", "3");
   t_.set("imu", "spi_speed_hz", "1000000");
-  t_.set("imu", "sample_clock", "internal");
+  t_.set("imu", "sample_clock", quoted("internal"));
   t_.set("imu", "sample_rate_hz", "102.4");
   t_.set("thread.imu", "period_s", "0.009765625");
   t_.set("thread.filter", "period_s", "0.01");
@@ -250,7 +304,7 @@ TEST_F(BoardErrors, ImuSpiClockAndMode) {
 }
 
 TEST_F(BoardErrors, ThreadReferencedButNotDefined) {
-  const int line = t_.set("filter", "thread", "filtr");
+  const int line = t_.set("filter", "thread", quoted("filtr"));
   const auto e = load(t_);
   EXPECT_ERROR(e, line,
                "thread 'filtr' named in [filter] is not defined: add a [thread.filtr] section");
@@ -259,7 +313,7 @@ TEST_F(BoardErrors, ThreadReferencedButNotDefined) {
 }
 
 TEST_F(BoardErrors, ThreadNameLongerThanLinuxKeeps) {
-  t_.set("filter", "thread", "filter_estimator");
+  t_.set("filter", "thread", quoted("filter_estimator"));
   t_.append("[thread.filter_estimator]");
   const int line = t_.line_count();
   t_.append("priority = 60");
@@ -272,21 +326,21 @@ TEST_F(BoardErrors, ThreadNameLongerThanLinuxKeeps) {
 }
 
 TEST_F(BoardErrors, OneThreadServingTwoSections) {
-  const int line = t_.set("trigger", "thread", "imu");
+  const int line = t_.set("trigger", "thread", quoted("imu"));
   const auto e = load(t_);
   EXPECT_ERROR(e, line, "thread 'imu' serves both [imu] and [trigger]: each needs its own thread");
 }
 
 TEST_F(BoardErrors, ToolchainFileDoesNotExist) {
-  const int line = t_.set("board", "toolchain", "toolchains/nope.cmake");
+  const int line = t_.set("board", "toolchain", quoted("toolchains/nope.cmake"));
   EXPECT_ERROR(load(t_), line, "toolchain file 'toolchains/nope.cmake' does not exist");
 }
 
 TEST_F(BoardErrors, ToolchainForAnotherArchitecture) {
   project_.write_file("toolchains/arm.cmake",
                       "# CMAKE_SYSTEM_PROCESSOR in a comment\nset(CMAKE_SYSTEM_PROCESSOR arm)\n");
-  t_.set("board", "arch", "aarch64");
-  const int line = t_.set("board", "toolchain", "toolchains/arm.cmake");
+  t_.set("board", "arch", quoted("aarch64"));
+  const int line = t_.set("board", "toolchain", quoted("toolchains/arm.cmake"));
   EXPECT_ERROR(load(t_), line,
                "builds for 'arm', but arch = aarch64 needs CMAKE_SYSTEM_PROCESSOR aarch64");
 }
@@ -312,23 +366,31 @@ TEST_F(BoardErrors, BarometerNoiseNeedsAnImuWithABarometer) {
   const int line = t_.add("filter", "baro_sigma_m = -0.3");
   EXPECT_ERROR(load(t_), line, "baro_sigma_m must be positive");
   t_.set("filter", "baro_sigma_m", "0.3");
-  t_.set("imu", "model", "adis16470");
+  t_.set("imu", "model", quoted("adis16470"));
   EXPECT_ERROR(load(t_), line, "baro_sigma_m is set but the ADIS16470 has no barometer");
 }
 
 TEST_F(BoardErrors, CameraExtrinsicsAreALeverArmAndAUnitQuaternion) {
-  const int p = t_.set("camera", "p_body_cam_m", "0.1, 0");
-  EXPECT_ERROR(load(t_), p, "'p_body_cam_m' in [camera] needs 3 comma-separated numbers, got 2");
-  t_.set("camera", "p_body_cam_m", "0.1, 0, 5cm");
-  EXPECT_ERROR(load(t_), p, "expected a comma list of 3 decimal numbers in metres");
-  t_.set("camera", "p_body_cam_m", "100, 0, 0");
+  const int p = t_.set("camera", "p_body_cam_m", "[0.1, 0]");
+  EXPECT_ERROR(load(t_), p, "'p_body_cam_m' in [camera] needs an array of 3 numbers, got 2");
+  t_.set("camera", "p_body_cam_m", R"([0.1, 0, "5cm"])");
+  EXPECT_ERROR(load(t_), p,
+               "'p_body_cam_m = [0.1, 0, \"5cm\"]' in [camera]: expected an array of 3 decimal "
+               "numbers in metres, got a string as element 3; units belong in the key name");
+  t_.set("camera", "p_body_cam_m", "0.1");
+  EXPECT_ERROR(load(t_), p,
+               "'p_body_cam_m = 0.1' in [camera]: expected an array of 3 decimal numbers in "
+               "metres, got a float");
+  t_.set("camera", "p_body_cam_m", "[100, 0, 0]");
   EXPECT_ERROR(load(t_), p, "p_body_cam_m puts the camera 100 m from the IMU, more than 1 m");
-  t_.set("camera", "p_body_cam_m", "0.1, 0, 0");
-  const int q = t_.set("camera", "q_body_cam_wxyz", "1, 1, 0, 0");
+  t_.set("camera", "p_body_cam_m", "[0.1, 0, 0]");
+  const int q = t_.set("camera", "q_body_cam_wxyz", "[1, 1, 0, 0]");
   EXPECT_ERROR(load(t_), q, "q_body_cam_wxyz has norm 1.41421356237, not a unit quaternion (w, x, y, z): normalize it");
-  t_.set("camera", "q_body_cam_wxyz", "0.5, -0.5, 0.5");
-  EXPECT_ERROR(load(t_), q, "'q_body_cam_wxyz' in [camera] needs 4 comma-separated numbers, got 3");
-  t_.set("camera", "q_body_cam_wxyz", "0.5, -0.5, 0.5, -0.5");
+  t_.set("camera", "q_body_cam_wxyz", "[0.5, -0.5, 0.5]");
+  EXPECT_ERROR(load(t_), q, "'q_body_cam_wxyz' in [camera] needs an array of 4 numbers, got 3");
+  t_.set("camera", "q_body_cam_wxyz", "[0.5, -0.5, 0.5, -0.5, 0]");
+  EXPECT_ERROR(load(t_), q, "'q_body_cam_wxyz' in [camera] needs an array of 4 numbers, got 5");
+  t_.set("camera", "q_body_cam_wxyz", "[0.5, -0.5, 0.5, -0.5]");
   const int header = t_.remove("camera", "q_body_cam_wxyz");
   EXPECT_ERROR(load(t_), header, "missing key 'q_body_cam_wxyz' in [camera]");
 }
@@ -336,20 +398,22 @@ TEST_F(BoardErrors, CameraExtrinsicsAreALeverArmAndAUnitQuaternion) {
 TEST_F(BoardErrors, DevicesMustMatchTheHalPort) {
   const int port = t_.key("imu", "spi_device");
   auto e = load(t_);
-  t_.set("board", "hal_port", "linux");
+  t_.set("board", "hal_port", quoted("linux"));
   e = load(t_);
-  EXPECT_ERROR(
-      e, port,
-      "'spi_device = mock' in [imu]: expected /dev/spidev<bus>.<chip select> for hal_port = linux");
-  t_.set("board", "hal_port", "mock");
-  const int chip = t_.set("trigger", "gpio_chip", "gpiochip4");
-  EXPECT_ERROR(load(t_), chip, "hal_port = mock runs on simulated devices, write 'mock'");
+  EXPECT_ERROR(e, port,
+               "'spi_device = \"mock\"' in [imu]: expected /dev/spidev<bus>.<chip select> for "
+               "hal_port = \"linux\"");
+  t_.set("board", "hal_port", quoted("mock"));
+  const int chip = t_.set("trigger", "gpio_chip", quoted("gpiochip4"));
+  EXPECT_ERROR(load(t_), chip,
+               "'gpio_chip = \"gpiochip4\"' in [trigger]: hal_port = \"mock\" runs on simulated "
+               "devices, write \"mock\"");
 }
 
 TEST_F(BoardErrors, CanBitRateAndDdsNames) {
   const int rate = t_.set("can", "bitrate_bps", "750000");
-  const int peers = t_.set("dds", "peers", "10.0.0.300, ok-host");
-  const int iface = t_.set("dds", "interface", "a-very-long-interface-name");
+  const int peers = t_.set("dds", "peers", R"(["10.0.0.300", "ok-host"])");
+  const int iface = t_.set("dds", "interface", quoted("a-very-long-interface-name"));
   const auto e = load(t_);
   EXPECT_ERROR(e, rate, "bitrate_bps 750000 is not a standard CAN bit rate");
   EXPECT_ERROR(e, peers, "peer '10.0.0.300' in [dds] is neither an IPv4 address nor a host name");
@@ -357,31 +421,121 @@ TEST_F(BoardErrors, CanBitRateAndDdsNames) {
   EXPECT_EQ(e.size(), 3u) << dump(e);
 }
 
-TEST_F(BoardErrors, SyntaxErrorsAreReportedAndReadingGoesOn) {
-  const int no_eq = t_.add("imu", "just some words");
-  const int bad_header = t_.add("can", "[broken");
-  const int no_value = t_.add("dds", "domain_idx =");
-  const auto e = load(t_);
-  EXPECT_ERROR(
-      e, no_eq,
-      "cannot read 'just some words': expected '[section]', 'key = value' or a '# comment'");
-  EXPECT_ERROR(e, bad_header, "section header without closing ']'");
-  EXPECT_ERROR(e, no_value, "key 'domain_idx' has no value");
-  EXPECT_EQ(e.size(), 3u) << "every error, not just the first:\n" << dump(e);
+TEST_F(BoardErrors, TomlSyntaxErrorNamesLineAndColumn) {
+  BoardText words;
+  const int no_eq = words.add("imu", "just some words");
+  auto e = load(words);
+  ASSERT_EQ(e.size(), 1u) << "TOML reading stops at a syntax error:\n" << dump(e);
+  EXPECT_TRUE(has_error_at(e, no_eq, 6, "expected '=', saw 's'")) << dump(e);
+  EXPECT_TRUE(format(e[0]).ends_with("/boards/t/board.toml:" + std::to_string(no_eq) +
+                                     ":6: Error while parsing key-value pair: expected '=', saw "
+                                     "'s'"))
+      << dump(e);
+
+  BoardText header;
+  const int bad_header = header.add("can", "[broken");
+  e = load(header);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_TRUE(has_error_at(e, bad_header, 8, "parsing table header: expected ']'")) << dump(e);
+
+  BoardText no_value;
+  const int empty = no_value.add("dds", "domain_idx =");
+  e = load(no_value);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_ERROR(e, empty, "expected value");
+
+  BoardText unquoted;
+  const int any = unquoted.set("thread.link", "cpu", "any");
+  e = load(unquoted);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_TRUE(has_error_at(e, any, 7, "could not determine value type; a string needs quotes"))
+      << dump(e);
+
+  BoardText open_array;
+  const int array = open_array.set("trigger", "gpio_lines", "[0, 1");
+  e = load(open_array);
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_GE(e[0].line, array);
+  EXPECT_GT(e[0].column, 0);
+  EXPECT_NE(e[0].message.find("parsing array"), std::string::npos) << dump(e);
 }
 
-TEST_F(BoardErrors, KeyOutsideASectionAndWindowsLineEndings) {
-  auto e = load_raw("name = x\n" + BoardText().str());
-  EXPECT_ERROR(e, 1, "key 'name' outside any section: start with [board]");
-  e = load_raw("# crlf\r\n" + BoardText().str());
-  EXPECT_ERROR(e, 1, "Windows (CRLF) line ending");
+TEST_F(BoardErrors, KeyOutsideASectionAndValuesWhereSectionsBelong) {
+  auto e = load_raw("name = \"x\"\n" + BoardText().str());
+  EXPECT_TRUE(has_error_at(e, 1, 1, "key 'name' outside any section: start with [board]"))
+      << dump(e);
+  BoardText t;
+  t.remove_section("camera");
+  e = load_raw("camera = 5\n" + t.str());
+  EXPECT_TRUE(has_error_at(e, 1, 1, "'camera' is a section: write [camera] and its keys"))
+      << dump(e);
+}
+
+TEST_F(BoardErrors, UnknownDaemonAndSubTable) {
+  t_.append("[daemon.stereoo]");
+  const int daemon = t_.line_count();
+  t_.append("cpu = 0");
+  t_.append("[imu.extra]");
+  const int extra = t_.line_count();
+  t_.append("x = 1");
+  const auto e = load(t_);
+  EXPECT_ERROR(e, daemon, "unknown section [daemon.stereoo] (did you mean 'daemon.stereo'?)");
+  EXPECT_ERROR(e, extra, "unknown key 'extra' in [imu]");
+}
+
+TEST_F(BoardErrors, ArraysOfTheWrongLengthOrElementType) {
+  const int lines = t_.set("trigger", "gpio_lines", "[]");
+  auto e = load(t_);
+  EXPECT_ERROR(e, lines, "'gpio_lines' in [trigger] must list 1 to 4 lines (one per camera trigger), got 0");
+  t_.set("trigger", "gpio_lines", "[0, 1, 2, 3, 4]");
+  EXPECT_ERROR(load(t_), lines, "must list 1 to 4 lines (one per camera trigger), got 5");
+  t_.set("trigger", "gpio_lines", R"(["0"])");
+  EXPECT_ERROR(load(t_), lines,
+               "'gpio_lines = [\"0\"]' in [trigger]: expected an array of integers 0..1023 ([] for "
+               "none), got a string as element 1");
+  t_.set("trigger", "gpio_lines", "[0, 2000]");
+  EXPECT_ERROR(load(t_), lines, "got 2000 (out of range) as element 2");
+  t_.set("trigger", "gpio_lines", "[0, 0]");
+  EXPECT_ERROR(load(t_), lines, "'gpio_lines' in [trigger] lists 0 twice");
+  t_.set("trigger", "gpio_lines", "0");
+  EXPECT_ERROR(load(t_), lines,
+               "'gpio_lines = 0' in [trigger]: expected an array of integers 0..1023 ([] for "
+               "none), got an integer");
+  t_.set("trigger", "gpio_lines", "[0]");
+  const int peers = t_.set("dds", "peers", quoted("127.0.0.1"));
+  EXPECT_ERROR(load(t_), peers,
+               "'peers = \"127.0.0.1\"' in [dds]: expected an array of names without spaces ([] "
+               "for none), got a string");
+  t_.set("dds", "peers", R"(["127.0.0.1", 5])");
+  EXPECT_ERROR(load(t_), peers, "got an integer as element 2");
+}
+
+TEST_F(BoardErrors, WindowsLineEndingsAreTomlToo) {
+  std::string crlf;
+  for (const char c : BoardText().str()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const auto result = load_board(project_.write_board("t", crlf));
+  EXPECT_TRUE(std::holds_alternative<BoardConfig>(result)) << dump(errors_of(result));
+}
+
+TEST_F(BoardErrors, FolderWithOnlyTheIniLikeBoardConf) {
+  const auto dir = project_.write_board_as("old", "board.conf", "[board]\nname = old\n");
+  const auto e = errors_of(load_board(dir));
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_EQ(e[0].line, 0);
+  EXPECT_TRUE(e[0].file.ends_with("/boards/old/board.toml")) << e[0].file;
+  EXPECT_NE(e[0].message.find("the folder has a board.conf: board.conf is the old format; write "
+                              "the board as board.toml"),
+            std::string::npos)
+      << dump(e);
 }
 
 TEST_F(BoardErrors, MissingFileAndOversizedFile) {
   auto e = errors_of(load_board(project_.root() / "boards" / "absent"));
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0].line, 0);
-  EXPECT_NE(e[0].message.find("no such file"), std::string::npos);
+  EXPECT_NE(e[0].message.find("no such file: a board folder holds a board.toml"),
+            std::string::npos)
+      << dump(e);
   e = load_raw(std::string(kMaxBoardFileBytes + 1, '#'));
   EXPECT_ERROR(e, 0, "more than a board file can be");
 }

@@ -102,6 +102,12 @@ TEST(BoardFiles, BaseTestBoardParsesEveryField) {
   EXPECT_EQ(c.find_thread("nope"), nullptr);
   EXPECT_THROW((void)c.thread("nope"), std::out_of_range);
   EXPECT_EQ(c.source.line("thread.imu", "priority"), BoardText().key("thread.imu", "priority"));
+  EXPECT_EQ(c.source.position("thread.imu", "priority").column, 12);
+  EXPECT_EQ(c.source.position("thread.imu").line, BoardText().section("thread.imu"));
+  const std::vector<std::string> thread_order = {"imu", "trigger", "filter", "control", "link"};
+  std::vector<std::string> names;
+  for (const ThreadConfig& t : c.threads) names.push_back(t.name);
+  EXPECT_EQ(names, thread_order) << "threads in file order";
 
   const hal::RtThreadAttributes a = rt_attributes(imu);
   EXPECT_STREQ(a.name, "imu");
@@ -113,9 +119,9 @@ TEST(BoardFiles, BaseTestBoardParsesEveryField) {
 TEST(BoardFiles, DataReadyLineAndListsAndCommentsAreRead) {
   TempProject p;
   BoardText t;
-  t.set("imu", "data_ready_gpio_chip", "mock");
+  t.set("imu", "data_ready_gpio_chip", quoted("mock"));
   t.add("imu", "data_ready_gpio_line = 7   # DIO1");
-  t.set("trigger", "gpio_lines", "3, 4");
+  t.set("trigger", "gpio_lines", "[3, 4]  # two lines");
   t.set("filter", "max_clones", "15");  // two lines trigger: 5 + 2 x 5
   const auto result = load_board(p.write_board("t", t.str()));
   ASSERT_TRUE(std::holds_alternative<BoardConfig>(result)) << dump(errors_of(result));
@@ -128,11 +134,24 @@ TEST(BoardFiles, DataReadyLineAndListsAndCommentsAreRead) {
 
 TEST(BoardFiles, CompanionBoardNeedsNoImuTriggerCanOrFilter) {
   TempProject p;
-  const std::string text =
-      "[board]\nname = c\ndescription = companion\nrole = companion\narch = x86_64\ntoolchain = "
-      "host\n"
-      "cpu_count = 2\nhal_port = linux\n\n[dds]\ndomain_id = 3\ninterface = eth0\npeers = none\n\n"
-      "[daemon.vo]\ncpu = 1\nnice = -5\n";
+  const std::string text = R"([board]
+name = "c"
+description = "companion"
+role = "companion"
+arch = "x86_64"
+toolchain = "host"
+cpu_count = 2
+hal_port = "linux"
+
+[dds]
+domain_id = 3
+interface = "eth0"
+peers = []
+
+[daemon.vo]
+cpu = 1
+nice = -5
+)";
   const auto result = load_board(p.write_board("c", text));
   ASSERT_TRUE(std::holds_alternative<BoardConfig>(result)) << dump(errors_of(result));
   const auto& c = std::get<BoardConfig>(result);
@@ -145,7 +164,7 @@ TEST(BoardFiles, CompanionBoardNeedsNoImuTriggerCanOrFilter) {
 TEST(BoardFiles, CompanionBoardMustNotCarryRtSections) {
   TempProject p;
   BoardText t;
-  t.set("board", "role", "companion");
+  t.set("board", "role", quoted("companion"));
   const auto errors = errors_of(load_board(p.write_board("t", t.str())));
   EXPECT_TRUE(has_error(errors, t.section("imu"), "[imu] is not used on a companion board"))
       << dump(errors);
@@ -157,11 +176,26 @@ TEST(BoardFiles, ToolchainIsResolvedFromTheProjectRoot) {
   p.write_file("toolchains/x.cmake",
                "set(CMAKE_SYSTEM_NAME Linux)\nset(CMAKE_SYSTEM_PROCESSOR aarch64)\n");
   BoardText t;
-  t.set("board", "arch", "aarch64");
-  t.set("board", "toolchain", "toolchains/x.cmake");
+  t.set("board", "arch", quoted("aarch64"));
+  t.set("board", "toolchain", quoted("toolchains/x.cmake"));
   const auto result = load_board(p.write_board("t", t.str()));
   ASSERT_TRUE(std::holds_alternative<BoardConfig>(result)) << dump(errors_of(result));
   EXPECT_EQ(std::get<BoardConfig>(result).toolchain, "toolchains/x.cmake");
+}
+
+TEST(BoardFiles, InlineTablesAndDottedKeysAreTomlToo) {
+  TempProject p;
+  BoardText t;
+  t.remove_section("camera");
+  t.remove_section("thread.link");
+  const std::string text =
+      "camera = { p_body_cam_m = [0.1, 0, 0], q_body_cam_wxyz = [1, 0, 0, 0] }\n" + t.str() +
+      "[thread]\nlink.priority = 0\nlink.cpu = \"any\"\nlink.stack_bytes = 262144\n";
+  const auto result = load_board(p.write_board("t", text));
+  ASSERT_TRUE(std::holds_alternative<BoardConfig>(result)) << dump(errors_of(result));
+  const auto& c = std::get<BoardConfig>(result);
+  EXPECT_EQ(c.camera->q_body_cam_wxyz, (std::array<double, 4>{1.0, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(c.thread("link").cpu, -1);
 }
 
 TEST(DidYouMean, SuggestsTyposAndAbbreviationsOnly) {

@@ -10,15 +10,15 @@ namespace {
 class BoardHost : public ::testing::Test {
  protected:
   BoardHost() {
-    t_.set("board", "hal_port", "linux");
+    t_.set("board", "hal_port", quoted("linux"));
     t_.set("board", "cpu_count", "4");
-    t_.add("board", "isolated_cpus = 3");
-    t_.set("imu", "spi_device", "/dev/spidev1.0");
-    t_.set("imu", "data_ready_gpio_chip", "gpiochip4");
+    t_.add("board", "isolated_cpus = [3]");
+    t_.set("imu", "spi_device", quoted("/dev/spidev1.0"));
+    t_.set("imu", "data_ready_gpio_chip", quoted("gpiochip4"));
     t_.add("imu", "data_ready_gpio_line = 19");
-    t_.set("trigger", "gpio_chip", "gpiochip4");
-    t_.set("can", "interface", "can0");
-    t_.set("dds", "interface", "eth0");
+    t_.set("trigger", "gpio_chip", quoted("gpiochip4"));
+    t_.set("can", "interface", quoted("can0"));
+    t_.set("dds", "interface", quoted("eth0"));
     t_.set("thread.imu", "cpu", "3");
     t_.set("thread.trigger", "cpu", "3");
     const auto result = load_board(project_.write_board("t", t_.str()));
