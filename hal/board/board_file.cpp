@@ -24,8 +24,9 @@ std::string missing_file_message(const std::filesystem::path& file) {
 std::string syntax_message(const toml::parse_error& error) {
   std::string message(error.description());
   if (message.find("could not determine value type") != std::string::npos) {
-    message += "; a string needs quotes (\"mock\"), a number has no unit (units belong in the "
-               "key name)";
+    message +=
+        "; a string needs quotes (\"mock\"), a number has no unit (units belong in the "
+        "key name)";
   } else if (message.find("cannot redefine existing") != std::string::npos) {
     message += "; each key and each [section] may appear only once: keep one";
   }

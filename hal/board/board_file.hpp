@@ -5,9 +5,10 @@
 // business (board_reader.cpp).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <optional>
-#include <toml++/toml.h>
 
 #include "hal/board/board_error.hpp"
 

@@ -69,7 +69,8 @@ SectionReader::SectionReader(std::string name, const toml::table& table, ErrorSi
                              SourceMap& source)
     : name_(std::move(name)), table_(table), errors_(errors), source_(source) {
   source_.set(name_, {}, position_of(table_.source()));
-  for (const auto& [key, value] : table_) source_.set(name_, key.str(), position_of(value.source()));
+  for (const auto& [key, value] : table_)
+    source_.set(name_, key.str(), position_of(value.source()));
 }
 
 void SectionReader::known(std::string_view key) {
@@ -180,8 +181,7 @@ std::optional<std::vector<std::int64_t>> SectionReader::integer_list(std::string
                                                                      std::int64_t max) {
   const toml::node* node = entry(key, need);
   if (!node) return std::nullopt;
-  const std::string expected =
-      "an array of integers " + range_text(min, max) + " ([] for none)";
+  const std::string expected = "an array of integers " + range_text(min, max) + " ([] for none)";
   const auto* array = node->as_array();
   if (!array) {
     bad_type(key, *node, expected, type_words(*node));

@@ -7,12 +7,13 @@
 // "units belong in the key name".
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "hal/board/board_config.hpp"

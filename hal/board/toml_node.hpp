@@ -3,9 +3,10 @@
 // ("\"2MHz\"", "[0.1, 0, 0]"), so that a message quotes the line to fix.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 
 #include "hal/board/source_position.hpp"
 
