@@ -1,5 +1,9 @@
-# The estimation scenarios of the LR-INS issue in virtual time: a library used
-# by navbox-sim and by the scenario tests.
+# The estimation scenarios of LR-INS in virtual time: a library used by
+# navbox-sim and by the scenario tests. Reports are JSON (nlohmann-json), the
+# command line CLI11.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
 add_library(navbox_sim_scenarios STATIC
   flight_report.cpp
   flight_scenario.cpp
@@ -10,10 +14,11 @@ add_library(navbox_sim_scenarios STATIC
   landmark_variant_ud_double.cpp
   landmark_variant_ud_float.cpp)
 target_include_directories(navbox_sim_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter)
+target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter
+                                                  nlohmann_json::nlohmann_json)
 navbox_target_defaults(navbox_sim_scenarios)
 
-# The flight-control issue's missions, flown closed loop (navbox-sim fly).
+# The missions flown closed loop (navbox-sim fly).
 add_library(navbox_sim_flight STATIC closed_loop_flight.cpp fly_metrics.cpp fly_report.cpp)
 target_include_directories(navbox_sim_flight PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbox_sim_flight PUBLIC navbox_sim_scenarios navbox_sim_missions
@@ -26,16 +31,16 @@ add_executable(navbox-sim
   command_fly.cpp
   command_landmark.cpp
   command_montecarlo.cpp)
-target_link_libraries(navbox-sim PRIVATE navbox_sim_scenarios navbox_sim_flight Threads::Threads)
+target_link_libraries(navbox-sim PRIVATE navbox_sim_scenarios navbox_sim_flight CLI11::CLI11 Threads::Threads)
 navbox_target_defaults(navbox-sim)
 
-# Scenario tests: short versions of the issue's figures, checked against its bounds.
+# Scenario tests: short versions of the thesis' figures, checked against their bounds.
 add_executable(navbox-test-scenarios test_scenarios.cpp)
 target_link_libraries(navbox-test-scenarios PRIVATE navbox_sim_scenarios GTest::gtest_main)
 navbox_target_defaults(navbox-test-scenarios)
 gtest_discover_tests(navbox-test-scenarios DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The flight-control issue's figures, flown closed loop.
+# The closed-loop missions' figures.
 add_executable(navbox-test-fly test_fly.cpp)
 target_link_libraries(navbox-test-fly PRIVATE navbox_sim_flight GTest::gtest_main)
 navbox_target_defaults(navbox-test-fly)

@@ -1,46 +1,59 @@
+// navbox-sim flight: the 300 s flight of Paper 3 §5.1 / Figs. 13-14.
 #include <cstdio>
-#include <stdexcept>
+#include <memory>
+#include <string>
 
-#include "tests/sim/cli_args.hpp"
 #include "tests/sim/commands.hpp"
 #include "tests/sim/flight_report.hpp"
+#include "tests/sim/number_in.hpp"
 
 namespace navbox::sim {
 
-int command_flight(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"f", "delay", "seed", "duration", "filter-hz", "json", "plot"},
-                     {"no-gravity", "no-fej"});
-  FlightConfig c;
-  c.f_hz = args.number("f", c.f_hz);
-  c.delay_s = args.number("delay", c.delay_s);
-  c.seed = static_cast<std::uint64_t>(args.number("seed", 1));
-  c.duration_s = args.number("duration", c.duration_s);
-  c.filter_hz = args.number("filter-hz", c.filter_hz);
-  c.gravity = !args.has("no-gravity");
-  c.first_estimate_jacobians = !args.has("no-fej");
-  c.record = args.has("plot");
-  if (!(c.f_hz > 0.0 && c.f_hz < 100.0)) throw std::invalid_argument("--f must be in (0, 100) Hz");
-  if (!(c.delay_s >= 0.0 && c.delay_s < 0.4)) {
-    throw std::invalid_argument("--delay must be in [0, 0.4) s (clones are held 0.5 s)");
-  }
-  if (!(c.duration_s > 1.0 && c.duration_s <= 300.0)) {
-    throw std::invalid_argument("--duration must be in (1, 300] s (the thesis flight is 300 s)");
-  }
-  if (!(c.filter_hz >= 10.0 && c.filter_hz <= 1000.0)) {
-    throw std::invalid_argument("--filter-hz must be in [10, 1000]");
-  }
+namespace {
+
+struct FlightCommandLine {
+  FlightConfig config;
+  bool no_gravity = false, no_fej = false;
+  std::string json_path, plot_path;
+};
+
+int run_flight_command(FlightCommandLine& line) {
+  FlightConfig& c = line.config;
+  c.gravity = !line.no_gravity;
+  c.first_estimate_jacobians = !line.no_fej;
+  c.record = !line.plot_path.empty();
   std::fprintf(stderr, "flying %.0f s of the thesis trajectory...\n", c.duration_s);
   const FlightResult r = run_flight(c);
   print_flight_summary(c, r);
-  if (args.has("json")) {
-    JsonWriter json;
-    write_flight_json(json, c, r);
-    if (!json.save(args.text("json"))) {
-      throw std::runtime_error("cannot write " + args.text("json") + " (does its folder exist?)");
-    }
-  }
-  if (args.has("plot")) save_flight_plot(args.text("plot"), c, r);
+  if (!line.json_path.empty()) save_json_report(flight_json(c, r), line.json_path);
+  if (!line.plot_path.empty()) save_flight_plot(line.plot_path, c, r);
   return 0;
+}
+
+}  // namespace
+
+Command add_flight_command(CLI::App& program) {
+  auto line = std::make_shared<FlightCommandLine>();
+  FlightConfig& c = line->config;
+  c.seed = 1;
+  CLI::App* app = program.add_subcommand(
+      "flight",
+      "Paper 3 §5.1 / Figs. 13-14: the 300 s flight (flip, slow square, random fast flight) with a "
+      "keyframe delta-pose sensor at --f Hz and delay --delay, filtered by the LR-INS at --filter-hz.");
+  app->add_option("--f", c.f_hz, "delta-pose rate [Hz]")->check(number_in(0.0, 100.0, Ends::kOpen));
+  app->add_option("--delay", c.delay_s, "delay of each delta pose [s]")
+      ->check(number_in(0.0, 0.4, Ends::kOpenAbove, "(clones are held 0.5 s)"));
+  app->add_option("--seed", c.seed, "noise seed");
+  app->add_option("--duration", c.duration_s, "flight time [s]")
+      ->check(number_in(1.0, 300.0, Ends::kOpenBelow, "(the thesis flight is 300 s)"));
+  app->add_option("--filter-hz", c.filter_hz, "filter cycle rate [Hz]")->check(CLI::Range(10.0, 1000.0));
+  app->add_flag("--no-gravity", line->no_gravity, "no gravity pseudo-measurement");
+  app->add_flag("--no-fej", line->no_fej,
+                "every Jacobian at the current estimate (the thesis' plain EKF) instead of first-estimate "
+                "Jacobians for the unobservable yaw");
+  app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");
+  app->add_option("--plot", line->plot_path, "draw Figs. 13-14 into FILE.png")->option_text("FILE.png");
+  return {app, [line] { return run_flight_command(*line); }};
 }
 
 }  // namespace navbox::sim

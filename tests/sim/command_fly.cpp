@@ -3,15 +3,23 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
+#include <memory>
+#include <string>
 
-#include "tests/sim/cli_args.hpp"
+#include "hal/mock/mission/mission.hpp"
 #include "tests/sim/commands.hpp"
 #include "tests/sim/fly_report.hpp"
 
 namespace navbox::sim {
 
 namespace {
+
+struct FlyCommandLine {
+  FlyConfig config;
+  int seeds = 1;
+  bool no_observer = false;
+  std::string json_path, plot_path;
+};
 
 FlyResult fly_one(const FlyConfig& c) {
   std::fprintf(stderr, "flying mission %s, seed %llu, observer %s%s...\n", c.mission.c_str(),
@@ -31,34 +39,24 @@ double max_track_difference(const FlyResult& a, const FlyResult& b) {
   return d;
 }
 
-}  // namespace
+int run_fly_command(FlyCommandLine& line) {
+  FlyConfig& c = line.config;
+  c.observer = !line.no_observer;
+  c.record = !line.plot_path.empty();
+  const int seeds = line.seeds;
 
-int command_fly(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"mission", "seed", "seeds", "json", "plot"}, {"no-observer"});
-  FlyConfig c;
-  c.mission = args.text("mission", "square");
-  (void)make_mission(c.mission, 1.0);  // unknown names fail here, with the list
-  c.seed = static_cast<std::uint64_t>(args.number("seed", 1));
-  const double seeds = args.number("seeds", 1);
-  if (!(seeds >= 1 && seeds <= 1000 && seeds == std::floor(seeds))) {
-    throw std::invalid_argument("--seeds must be a whole number in [1, 1000]");
-  }
-  c.observer = !args.has("no-observer");
-  c.record = args.has("plot");
-
-  JsonWriter json;
-  json.begin_object().value("command", "fly").value("mission", c.mission);
-  json.begin_array("runs");
+  JsonReport report = {{"command", "fly"}, {"mission", c.mission}};
+  JsonReport runs = JsonReport::array();
   bool all_ok = true;
   double worst_tracking = 0.0, worst_clearance = std::numeric_limits<double>::infinity(), worst_touchdown = 0.0;
-  for (int k = 0; k < int(seeds); ++k) {
+  for (int k = 0; k < seeds; ++k) {
     FlyConfig run = c;
     run.seed = c.seed + std::uint64_t(k);
     run.record = c.record && k == 0;
     const FlyResult r = fly_one(run);
     print_fly_summary(run, r);
-    write_fly_json(json, run, r);
-    if (run.record) save_fly_plot(args.text("plot"), run, r);
+    runs.push_back(fly_json(run, r));
+    if (run.record) save_fly_plot(line.plot_path, run, r);
     all_ok = all_ok && !r.crashed;
     worst_tracking = std::max(worst_tracking, r.tracking_rms_m);
     worst_clearance = std::min(worst_clearance, r.min_clearance_m);
@@ -69,7 +67,7 @@ int command_fly(int argc, char** argv) {
       base.record = false;
       const double shift = max_track_difference(r, fly_one(base));
       std::printf("  reference switch: truth moved %.4f m against the same flight without the switch\n", shift);
-      json.begin_object().value("seed", static_cast<unsigned long long>(run.seed)).value("switch_truth_shift_m", shift).end_object();
+      runs.push_back({{"seed", run.seed}, {"switch_truth_shift_m", shift}});
     }
     if (c.mission == "disturbance" && c.observer) {
       FlyConfig off = run;
@@ -77,23 +75,44 @@ int command_fly(int argc, char** argv) {
       off.record = false;
       const FlyResult r_off = fly_one(off);
       print_fly_summary(off, r_off);
-      write_fly_json(json, off, r_off);
+      runs.push_back(fly_json(off, r_off));
     }
   }
-  json.end_array();
+  report["runs"] = runs;
   if (seeds > 1) {
     std::printf("%d seeds: worst tracking RMS %.3f m, smallest clearance %.3f m, fastest touchdown %.2f m/s, %s\n",
-                int(seeds), worst_tracking, worst_clearance, worst_touchdown, all_ok ? "no crash" : "CRASHES");
+                seeds, worst_tracking, worst_clearance, worst_touchdown, all_ok ? "no crash" : "CRASHES");
   }
-  json.value("worst_tracking_rms_m", worst_tracking)
-      .value("min_clearance_m", worst_clearance)
-      .value("max_touchdown_speed_mps", worst_touchdown)
-      .value("all_safe", all_ok);
-  json.end_object();
-  if (args.has("json") && !json.save(args.text("json"))) {
-    throw std::runtime_error("cannot write " + args.text("json") + " (does its folder exist?)");
-  }
+  report["worst_tracking_rms_m"] = worst_tracking;
+  report["min_clearance_m"] = worst_clearance;
+  report["max_touchdown_speed_mps"] = worst_touchdown;
+  report["all_safe"] = all_ok;
+  if (!line.json_path.empty()) save_json_report(report, line.json_path);
   return all_ok ? 0 : 1;
+}
+
+}  // namespace
+
+Command add_fly_command(CLI::App& program) {
+  auto line = std::make_shared<FlyCommandLine>();
+  FlyConfig& c = line->config;
+  c.mission = "square";
+  c.seed = 1;
+  CLI::App* app = program.add_subcommand(
+      "fly",
+      "A mission flown closed loop on the LR-INS estimate: simulated quadrotor, autopilot behind the mock "
+      "CAN bus, the real autopilot-link driver. Missions: square, window, gusts, failsafe (odometry dies), "
+      "failsafe-fusion (the fusion dies), disturbance (2 m/s^2 step, also flown without the observer), "
+      "switch (a reference switch in flight, compared with the same flight without it), hop. "
+      "Exit status 1 when any run crashed.");
+  app->add_option("--mission", c.mission, "the mission to fly")->check(CLI::IsMember(mission_names()));
+  app->add_option("--seed", c.seed, "noise seed of the first run");
+  app->add_option("--seeds", line->seeds, "fly this many seeds from --seed on and report the worst")
+      ->check(CLI::Range(1, 1000));
+  app->add_flag("--no-observer", line->no_observer, "fly without the disturbance observer");
+  app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");
+  app->add_option("--plot", line->plot_path, "draw the first run into FILE.png")->option_text("FILE.png");
+  return {app, [line] { return run_fly_command(*line); }};
 }
 
 }  // namespace navbox::sim

@@ -2,52 +2,61 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "tests/sim/cli_args.hpp"
 #include "tests/sim/commands.hpp"
 #include "tests/sim/landmark_report.hpp"
+#include "tests/sim/number_in.hpp"
 
 namespace navbox::sim {
 
 namespace {
 
-LandmarkConfig parse_landmark(const CliArgs& args) {
-  LandmarkConfig c;
-  c.hours = args.number("hours", c.hours);
-  c.seed = static_cast<std::uint64_t>(args.number("seed", 1));
-  c.gravity = !args.has("no-gravity");
-  c.first_estimate_jacobians = !args.has("no-fej");
-  const std::string rotation = args.text("rotation", "yaw");
-  bool known = false;
+/// The options lr24h and precision share.
+struct LandmarkCommandLine {
+  LandmarkConfig config;
+  std::string rotation = "yaw";
+  int seeds = 0;  ///< lr24h --seeds; 0: one flight
+  bool no_gravity = false, no_fej = false;
+  std::string json_path, plot_path;
+};
+
+void add_landmark_options(CLI::App& app, LandmarkCommandLine& line) {
+  line.config.seed = 1;
+  app.add_option("--hours", line.config.hours, "simulated flight time [h]")
+      ->check(number_in(0.0, 240.0, Ends::kOpenBelow));
+  app.add_option("--seed", line.config.seed, "noise seed");
+  app.add_option("--rotation", line.rotation, "the reference switch's rotation (Paper 4 §3.3)")
+      ->check(CLI::IsMember({"yaw", "full", "identity"}));
+  app.add_flag("--no-gravity", line.no_gravity, "no gravity pseudo-measurement");
+  app.add_flag("--no-fej", line.no_fej, "every Jacobian at the current estimate (the thesis' plain EKF)");
+  app.add_option("--json", line.json_path, "write the report as JSON to FILE")->option_text("FILE");
+}
+
+/// The flight's configuration from the parsed options.
+LandmarkConfig landmark_config(const LandmarkCommandLine& line) {
+  LandmarkConfig c = line.config;
+  c.gravity = !line.no_gravity;
+  c.first_estimate_jacobians = !line.no_fej;
   for (auto r : {estimation::SwitchRotation::kYawOnly, estimation::SwitchRotation::kFull,
                  estimation::SwitchRotation::kIdentity}) {
-    if (rotation == estimation::rotation_name(r)) {
-      c.rotation = r;
-      known = true;
-    }
+    if (line.rotation == estimation::rotation_name(r)) c.rotation = r;
   }
-  if (!known) {
-    throw std::invalid_argument("--rotation must be yaw, full or identity, got '" + rotation + "'");
-  }
-  if (!(c.hours > 0.0 && c.hours <= 240.0)) throw std::invalid_argument("--hours must be in (0, 240]");
   c.zoom_start_h = c.hours / 2.0;
   c.progress_every_s = c.hours >= 2.0 ? 3600 : 600;
   return c;
 }
 
-void save_json(JsonWriter& json, const CliArgs& args) {
-  if (args.has("json") && !json.save(args.text("json"))) {
-    throw std::runtime_error("cannot write " + args.text("json") + " (does its folder exist?)");
-  }
+void save_json(const JsonReport& report, const LandmarkCommandLine& line) {
+  if (!line.json_path.empty()) save_json_report(report, line.json_path);
 }
 
 /// Seeds base.seed .. base.seed + count - 1 on all cores: per seed the
 /// covariance bound (half maxima and the trend of the hourly maxima) and NEES.
-int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
+int run_seeds(const LandmarkConfig& base, int count, const LandmarkCommandLine& line) {
   std::vector<LandmarkConfig> configs(static_cast<std::size_t>(count), base);
   std::vector<LandmarkResult> results(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
@@ -74,8 +83,8 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
               "NEES att", "max3s 1st [m]", "max3s 2nd [m]", "2nd/1st", "hourly trend [um/h]", "leg med 2/1", "KS p");
   int held = 0;
   double worst_excess = -1e300;
-  JsonWriter json;
-  json.begin_object().value("scenario", "lr24h").value("sim_hours", base.hours).begin_array("seeds");
+  JsonReport report = {{"scenario", "lr24h"}, {"sim_hours", base.hours}};
+  JsonReport seeds = JsonReport::array();
   for (int i = 0; i < count; ++i) {
     const LandmarkResult& r = results[std::size_t(i)];
     const Trend trend = position_trend(r);
@@ -91,46 +100,31 @@ int run_seeds(const LandmarkConfig& base, int count, const CliArgs& args) {
                 static_cast<unsigned long long>(r.counters.switches), r.stats.position.nees_mean(),
                 r.stats.velocity.nees_mean(), r.stats.attitude.nees_mean(), first, second, 100.0 * excess,
                 1e6 * trend.slope_per_h, 1e6 * trend.sigma_per_h, 100.0 * median_shift, leg_peaks_ks(r).p);
-    write_landmark_json(json, configs[std::size_t(i)], r);
+    seeds.push_back(landmark_json(configs[std::size_t(i)], r));
   }
-  json.end_array()
-      .value("second_half_not_above_first", held)
-      .value("largest_second_half_excess", worst_excess)
-      .end_object();
+  report["seeds"] = seeds;
+  report["second_half_not_above_first"] = held;
+  report["largest_second_half_excess"] = worst_excess;
   std::printf("second-half max 3 sigma not above the first half's in %d of %d seeds (largest excess %+.3f %%)\n",
               held, count, 100.0 * worst_excess);
-  save_json(json, args);
+  save_json(report, line);
   return 0;
 }
 
-}  // namespace
-
-int command_lr24h(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "seeds", "rotation", "json", "plot"},
-                     {"no-gravity", "no-fej"});
-  LandmarkConfig c = parse_landmark(args);
-  if (args.has("seeds")) {
-    const double seeds = args.number("seeds", 1);
-    if (!(seeds >= 1 && seeds <= 1000 && seeds == std::floor(seeds))) {
-      throw std::invalid_argument("--seeds must be a whole number in [1, 1000]");
-    }
-    if (args.has("plot")) throw std::invalid_argument("--plot draws one run: drop --seeds, or pick one --seed");
-    return run_seeds(c, int(seeds), args);
-  }
-  c.record = args.has("plot");
+int run_lr24h_command(const LandmarkCommandLine& line) {
+  LandmarkConfig c = landmark_config(line);
+  if (line.seeds > 0) return run_seeds(c, line.seeds, line);
+  c.record = !line.plot_path.empty();
   std::fprintf(stderr, "flying %.1f h among four landmarks with reference switching...\n", c.hours);
   const LandmarkResult r = run_landmark_flight(c, FilterVariant::kUdDouble);
   print_landmark_summary(r);
-  JsonWriter json;
-  write_landmark_json(json, c, r);
-  save_json(json, args);
-  if (args.has("plot")) save_landmark_plot(args.text("plot"), c, r);
+  save_json(landmark_json(c, r), line);
+  if (!line.plot_path.empty()) save_landmark_plot(line.plot_path, c, r);
   return 0;
 }
 
-int command_precision(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"hours", "seed", "rotation", "json"}, {"no-gravity", "no-fej"});
-  const LandmarkConfig base = parse_landmark(args);
+int run_precision_command(const LandmarkCommandLine& line) {
+  const LandmarkConfig base = landmark_config(line);
   const FilterVariant variants[4] = {FilterVariant::kUdFloat, FilterVariant::kUdDouble,
                                      FilterVariant::kNaiveFloat, FilterVariant::kNaiveDouble};
   LandmarkResult results[4];
@@ -150,33 +144,57 @@ int command_precision(int argc, char** argv) {
   }
   std::printf("%-13s %12s %10s %10s %9s %9s %9s\n", "variant", "rmse pos [m]", "psd viol.", "diverged",
               "NEES p", "NEES v", "NEES att");
-  JsonWriter json;
-  json.begin_object().value("scenario", "precision").value("sim_hours", base.hours);
-  json.begin_object("variants");
+  JsonReport report = {{"scenario", "precision"}, {"sim_hours", base.hours}};
+  JsonReport variant_reports = JsonReport::object();
   for (int i = 0; i < 4; ++i) {
     const LandmarkResult& r = results[i];
     std::printf("%-13s %12.5f %10llu %10s %9.3f %9.3f %9.3f\n", variant_name(variants[i]),
                 r.stats.position.rmse_norm(), static_cast<unsigned long long>(r.psd_violations),
                 r.diverged ? "yes" : "no", r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
                 r.stats.attitude.nees_mean());
-    json.begin_object(variant_name(variants[i]))
-        .value("rmse_position_m", r.stats.position.rmse_norm())
-        .value("rmse_velocity_mps", r.stats.velocity.rmse_norm())
-        .value("psd_violations", static_cast<unsigned long long>(r.psd_violations))
-        .value("diverged", r.diverged)
-        .value("sim_hours", r.sim_hours)
-        .value("switches", r.counters.switches)
-        .value("nees_position", r.stats.position.nees_mean())
-        .value("wall_s", r.wall_s)
-        .end_object();
+    variant_reports[variant_name(variants[i])] = {{"rmse_position_m", r.stats.position.rmse_norm()},
+                                                  {"rmse_velocity_mps", r.stats.velocity.rmse_norm()},
+                                                  {"psd_violations", r.psd_violations},
+                                                  {"diverged", r.diverged},
+                                                  {"sim_hours", r.sim_hours},
+                                                  {"switches", r.counters.switches},
+                                                  {"nees_position", r.stats.position.nees_mean()},
+                                                  {"wall_s", r.wall_s}};
   }
-  json.end_object();
+  report["variants"] = variant_reports;
   const double ud_f = results[0].stats.position.rmse_norm(), ud_d = results[1].stats.position.rmse_norm();
   const double rel = ud_d > 0.0 ? std::abs(ud_f - ud_d) / ud_d : 0.0;
-  json.value("ud_float_vs_double_rmse_relative", rel).end_object();
+  report["ud_float_vs_double_rmse_relative"] = rel;
   std::printf("LR-UD float vs double position RMSE: %.3f %% apart\n", 100.0 * rel);
-  save_json(json, args);
+  save_json(report, line);
   return 0;
+}
+
+}  // namespace
+
+Command add_lr24h_command(CLI::App& program) {
+  auto line = std::make_shared<LandmarkCommandLine>();
+  CLI::App* app = program.add_subcommand(
+      "lr24h",
+      "Paper 4 §4.1 / Table 1: the landmark flight with reference switching; NEES, covariance bounds and "
+      "the trend of the hourly 3 sigma maxima (default 24 h).");
+  add_landmark_options(*app, *line);
+  CLI::Option* seeds = app->add_option("--seeds", line->seeds,
+                                       "fly K seeds from --seed on, on all cores, and print one row each")
+                           ->option_text("K")
+                           ->check(CLI::Range(1, 1000));
+  CLI::Option* plot = app->add_option("--plot", line->plot_path, "draw Paper 4 Figs. 1-2 into FILE.png (one run)")
+                          ->option_text("FILE.png");
+  seeds->excludes(plot);
+  return {app, [line] { return run_lr24h_command(*line); }};
+}
+
+Command add_precision_command(CLI::App& program) {
+  auto line = std::make_shared<LandmarkCommandLine>();
+  CLI::App* app = program.add_subcommand(
+      "precision", "The landmark flight four ways: LR-UD float and double, naive dense EKF float and double.");
+  add_landmark_options(*app, *line);
+  return {app, [line] { return run_precision_command(*line); }};
 }
 
 }  // namespace navbox::sim

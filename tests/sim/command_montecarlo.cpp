@@ -1,23 +1,34 @@
 // Paper 3 Fig. 15: mean RMSE of position and velocity over runs for each
 // delta-pose frequency f and measurement delay d, on all cores.
 #include <atomic>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <mutex>
-#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "plot/plot.hpp"
-#include "tests/sim/cli_args.hpp"
 #include "tests/sim/commands.hpp"
 #include "tests/sim/flight_scenario.hpp"
-#include "tests/sim/json_writer.hpp"
+#include "tests/sim/json_report.hpp"
+#include "tests/sim/number_in.hpp"
 
 namespace navbox::sim {
 
 namespace {
 
 constexpr double kDelayStep_s = 0.005;  // dt of Paper 3 §5.1
+
+struct MontecarloCommandLine {
+  int runs = 20;  ///< per cell; 2 with --quick unless given
+  bool quick = false;
+  int threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  double duration_s = 300.0;
+  std::string json_path, plot_path;
+  CLI::Option* runs_option = nullptr;
+};
 
 struct Cell {
   double f_hz = 0.0, delay_s = 0.0;
@@ -80,18 +91,11 @@ void save_plot(const std::string& path, const std::vector<Cell>& grid) {
   fig.save_png(path);
 }
 
-}  // namespace
-
-int command_montecarlo(int argc, char** argv) {
-  const CliArgs args(argc, argv, 2, {"runs", "threads", "duration", "json", "plot"}, {"quick"});
-  const bool quick = args.has("quick");
-  const int runs = int(args.number("runs", quick ? 2 : 20));
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = int(args.number("threads", double(hw)));
-  const double duration = args.number("duration", 300.0);
-  if (runs < 1 || runs > 1000) throw std::invalid_argument("--runs must be in [1, 1000]");
-  if (threads < 1 || threads > 256) throw std::invalid_argument("--threads must be in [1, 256]");
-  if (!(duration > 1.0 && duration <= 300.0)) throw std::invalid_argument("--duration must be in (1, 300]");
+int run_montecarlo_command(const MontecarloCommandLine& line) {
+  const bool quick = line.quick;
+  const int runs = quick && line.runs_option->count() == 0 ? 2 : line.runs;
+  const int threads = line.threads;
+  const double duration = line.duration_s;
   std::vector<Cell> grid = make_grid(quick, runs);
   const int total = int(grid.size()) * runs;
   std::vector<double> pos(static_cast<std::size_t>(total)), vel(static_cast<std::size_t>(total));
@@ -121,10 +125,12 @@ int command_montecarlo(int argc, char** argv) {
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
-  JsonWriter json;
-  json.begin_object().value("scenario", "montecarlo").value("runs_per_cell", runs).value("duration_s", duration);
-  json.value("velocity_metric", "RMS of the velocity error norm, truth rotated by the yaw error (Paper 3 §5.1)");
-  json.begin_array("cells");
+  JsonReport report = {
+      {"scenario", "montecarlo"},
+      {"runs_per_cell", runs},
+      {"duration_s", duration},
+      {"velocity_metric", "RMS of the velocity error norm, truth rotated by the yaw error (Paper 3 §5.1)"}};
+  JsonReport cells = JsonReport::array();
   std::printf("%8s %9s %6s %16s %18s\n", "f [Hz]", "delay [s]", "runs", "rmse pos [m]", "rmse vel [m/s]");
   for (std::size_t i = 0; i < grid.size(); ++i) {
     Cell& c = grid[i];
@@ -134,20 +140,35 @@ int command_montecarlo(int argc, char** argv) {
     }
     std::printf("%8.2f %9.3f %6d %16.4f %18.4f\n", c.f_hz, c.delay_s, c.runs, c.rmse_position_m,
                 c.rmse_velocity_mps);
-    json.begin_object()
-        .value("f_hz", c.f_hz)
-        .value("delay_s", c.delay_s)
-        .value("runs", c.runs)
-        .value("rmse_position_m", c.rmse_position_m)
-        .value("rmse_velocity_mps", c.rmse_velocity_mps)
-        .end_object();
+    cells.push_back({{"f_hz", c.f_hz},
+                     {"delay_s", c.delay_s},
+                     {"runs", c.runs},
+                     {"rmse_position_m", c.rmse_position_m},
+                     {"rmse_velocity_mps", c.rmse_velocity_mps}});
   }
-  json.end_array().end_object();
-  if (args.has("json") && !json.save(args.text("json"))) {
-    throw std::runtime_error("cannot write " + args.text("json") + " (does its folder exist?)");
-  }
-  if (args.has("plot")) save_plot(args.text("plot"), grid);
+  report["cells"] = cells;
+  if (!line.json_path.empty()) save_json_report(report, line.json_path);
+  if (!line.plot_path.empty()) save_plot(line.plot_path, grid);
   return 0;
+}
+
+}  // namespace
+
+Command add_montecarlo_command(CLI::App& program) {
+  auto line = std::make_shared<MontecarloCommandLine>();
+  CLI::App* app = program.add_subcommand(
+      "montecarlo",
+      "Paper 3 Fig. 15: mean RMSE of position and velocity over f = 15..1 Hz and delay = dt..1/f-dt "
+      "(dt = 5 ms), --runs flights per cell, on all cores.");
+  line->runs_option =
+      app->add_option("--runs", line->runs, "flights per cell (2 with --quick)")->check(CLI::Range(1, 1000));
+  app->add_flag("--quick", line->quick, "a small grid (2 x 2 cells)");
+  app->add_option("--threads", line->threads, "flights flown at a time")->check(CLI::Range(1, 256));
+  app->add_option("--duration", line->duration_s, "flight time [s]")
+      ->check(number_in(1.0, 300.0, Ends::kOpenBelow));
+  app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");
+  app->add_option("--plot", line->plot_path, "draw the RMSE curves into FILE.png")->option_text("FILE.png");
+  return {app, [line] { return run_montecarlo_command(*line); }};
 }
 
 }  // namespace navbox::sim

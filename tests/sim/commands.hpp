@@ -1,12 +1,22 @@
-// The navbox-sim commands; each returns the process exit status.
+// The navbox-sim subcommands. Each adds itself, with its options, to the
+// program's command line and returns what runs it once the line is parsed.
 #pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
 
 namespace navbox::sim {
 
-int command_flight(int argc, char** argv);
-int command_montecarlo(int argc, char** argv);
-int command_lr24h(int argc, char** argv);
-int command_precision(int argc, char** argv);
-int command_fly(int argc, char** argv);
+struct Command {
+  CLI::App* app = nullptr;         ///< the subcommand on the command line
+  std::function<int()> run;        ///< runs it; returns the process exit status
+};
+
+Command add_flight_command(CLI::App& program);
+Command add_montecarlo_command(CLI::App& program);
+Command add_lr24h_command(CLI::App& program);
+Command add_precision_command(CLI::App& program);
+Command add_fly_command(CLI::App& program);
 
 }  // namespace navbox::sim

@@ -10,77 +10,58 @@ namespace {
 
 std::vector<double> to_vector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-void write_block(JsonWriter& json, const char* key, const BlockStatistics& b, bool rmse) {
-  if (rmse) {
-    json.array(key, to_vector(b.rmse()));
-  } else {
-    json.value(key, b.within_3sigma());
-  }
-}
-
 }  // namespace
 
-void write_counters_json(JsonWriter& json, const estimation::LrInsCounters& c,
-                         const estimation::RejectionCounters& rej) {
-  json.begin_object("counters")
-      .value("predictions", c.predictions)
-      .value("clones_taken", c.clones_taken)
-      .value("clones_marginalized", c.clones_marginalized)
-      .value("clones_evicted", c.clones_evicted)
-      .value("prfs_augmented", c.prfs_augmented)
-      .value("prfs_dropped", c.prfs_dropped)
-      .value("switches", c.switches)
-      .value("delta_pose_updates", c.delta_pose_updates)
-      .value("prf_updates", c.prf_updates)
-      .value("reference_prf_updates", c.reference_prf_updates)
-      .value("baro_updates", c.baro_updates)
-      .value("gravity_updates", c.gravity_updates)
-      .end_object();
-  json.begin_object("rejections");
+void add_counters_json(JsonReport& report, const estimation::LrInsCounters& c,
+                       const estimation::RejectionCounters& rej) {
+  report["counters"] = {{"predictions", c.predictions},
+                        {"clones_taken", c.clones_taken},
+                        {"clones_marginalized", c.clones_marginalized},
+                        {"clones_evicted", c.clones_evicted},
+                        {"prfs_augmented", c.prfs_augmented},
+                        {"prfs_dropped", c.prfs_dropped},
+                        {"switches", c.switches},
+                        {"delta_pose_updates", c.delta_pose_updates},
+                        {"prf_updates", c.prf_updates},
+                        {"reference_prf_updates", c.reference_prf_updates},
+                        {"baro_updates", c.baro_updates},
+                        {"gravity_updates", c.gravity_updates}};
+  JsonReport rejections = JsonReport::object();
   for (std::size_t i = 0; i < std::size_t(estimation::Rejection::kCount); ++i) {
-    if (rej.count[i] != 0) {
-      json.value(estimation::rejection_name(estimation::Rejection(i)), rej.count[i]);
-    }
+    if (rej.count[i] != 0) rejections[estimation::rejection_name(estimation::Rejection(i))] = rej.count[i];
   }
-  json.end_object();
+  report["rejections"] = rejections;
 }
 
-void write_flight_json(JsonWriter& json, const FlightConfig& config, const FlightResult& r) {
+JsonReport flight_json(const FlightConfig& config, const FlightResult& r) {
   const PoseStatistics& s = r.stats;
-  json.begin_object()
-      .value("scenario", "flight")
-      .value("f_hz", config.f_hz)
-      .value("delay_s", config.delay_s)
-      .value("seed", static_cast<unsigned long long>(config.seed))
-      .value("duration_s", config.duration_s)
-      .value("filter_hz", config.filter_hz)
-      .value("gravity_pseudo_measurement", config.gravity)
-      .value("first_estimate_jacobians", config.first_estimate_jacobians);
-  json.begin_object("rmse");
-  write_block(json, "position_m", s.position, true);
-  write_block(json, "velocity_mps", s.velocity, true);
-  write_block(json, "attitude_rad", s.attitude, true);
-  write_block(json, "velocity_yaw_aligned_mps", s.velocity_yaw_aligned, true);
-  json.end_object();
-  json.begin_object("within_3sigma");
-  write_block(json, "position", s.position, false);
-  write_block(json, "velocity", s.velocity, false);
-  write_block(json, "attitude", s.attitude, false);
-  json.end_object();
-  json.begin_object("nees")
-      .value("position", s.position.nees_mean())
-      .value("velocity", s.velocity.nees_mean())
-      .value("attitude", s.attitude.nees_mean())
-      .end_object();
-  json.begin_object("nees_per_axis")
-      .array("position", to_vector(s.position.axis_nees()))
-      .array("velocity", to_vector(s.velocity.axis_nees()))
-      .array("attitude", to_vector(s.attitude.axis_nees()))
-      .end_object();
-  json.value("max_slots", r.max_slots).value("samples", s.position.count()).value("wall_s", r.wall_s);
-  json.value("filter_heap_allocations", static_cast<unsigned long long>(r.filter_allocations));
-  write_counters_json(json, r.counters, r.rejections);
-  json.end_object();
+  JsonReport report = {{"scenario", "flight"},
+                       {"f_hz", config.f_hz},
+                       {"delay_s", config.delay_s},
+                       {"seed", config.seed},
+                       {"duration_s", config.duration_s},
+                       {"filter_hz", config.filter_hz},
+                       {"gravity_pseudo_measurement", config.gravity},
+                       {"first_estimate_jacobians", config.first_estimate_jacobians}};
+  report["rmse"] = {{"position_m", to_vector(s.position.rmse())},
+                    {"velocity_mps", to_vector(s.velocity.rmse())},
+                    {"attitude_rad", to_vector(s.attitude.rmse())},
+                    {"velocity_yaw_aligned_mps", to_vector(s.velocity_yaw_aligned.rmse())}};
+  report["within_3sigma"] = {{"position", s.position.within_3sigma()},
+                             {"velocity", s.velocity.within_3sigma()},
+                             {"attitude", s.attitude.within_3sigma()}};
+  report["nees"] = {{"position", s.position.nees_mean()},
+                    {"velocity", s.velocity.nees_mean()},
+                    {"attitude", s.attitude.nees_mean()}};
+  report["nees_per_axis"] = {{"position", to_vector(s.position.axis_nees())},
+                             {"velocity", to_vector(s.velocity.axis_nees())},
+                             {"attitude", to_vector(s.attitude.axis_nees())}};
+  report["max_slots"] = r.max_slots;
+  report["samples"] = s.position.count();
+  report["wall_s"] = r.wall_s;
+  report["filter_heap_allocations"] = r.filter_allocations;
+  add_counters_json(report, r.counters, r.rejections);
+  return report;
 }
 
 void print_flight_summary(const FlightConfig& config, const FlightResult& r) {

@@ -4,15 +4,16 @@
 #include <string>
 
 #include "tests/sim/flight_scenario.hpp"
-#include "tests/sim/json_writer.hpp"
+#include "tests/sim/json_report.hpp"
 
 namespace navbox::sim {
 
-void write_flight_json(JsonWriter& json, const FlightConfig& config, const FlightResult& r);
+JsonReport flight_json(const FlightConfig& config, const FlightResult& r);
 void print_flight_summary(const FlightConfig& config, const FlightResult& r);
 /// Throws std::runtime_error if the file cannot be written.
 void save_flight_plot(const std::string& path, const FlightConfig& config, const FlightResult& r);
-void write_counters_json(JsonWriter& json, const estimation::LrInsCounters& c,
-                         const estimation::RejectionCounters& rej);
+/// Adds "counters" and "rejections" (the non-zero ones) to `report`.
+void add_counters_json(JsonReport& report, const estimation::LrInsCounters& c,
+                       const estimation::RejectionCounters& rej);
 
 }  // namespace navbox::sim

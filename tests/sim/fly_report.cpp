@@ -10,38 +10,31 @@
 
 namespace navbox::sim {
 
-void write_fly_json(JsonWriter& json, const FlyConfig& config, const FlyResult& r) {
-  json.begin_object();
-  json.value("tracking_rms_m", r.tracking_rms_m)
-      .value("max_truth_deviation_m", r.max_truth_deviation_m)
-      .value("min_clearance_m", r.min_clearance_m)
-      .value("touchdown_speed_mps", r.touchdown_speed_mps);
-  json.begin_array("states");
-  for (const auto& s : r.states) json.value(nullptr, s);
-  json.end_array();
-  json.value("mission", r.mission)
-      .value("seed", static_cast<unsigned long long>(config.seed))
-      .value("observer", config.observer)
-      .value("mission_complete", r.mission_complete)
-      .value("crashed", r.crashed)
-      .value("tracking_max_m", r.tracking_max_m)
-      .value("estimate_rms_m", r.estimate_rms_m)
-      .value("emergency_latency_s", r.emergency_latency_s)
-      .value("disturbance_max_deviation_m", r.disturbance_max_deviation_m)
-      .value("disturbance_final_error_m", r.disturbance_final_error_m)
-      .value("control_allocations", static_cast<unsigned long long>(r.control_allocations))
-      .value("flight_s", r.flight_s)
-      .value("wall_s", r.wall_s);
-  json.begin_array("timeline");
-  for (const auto& [t, s] : r.timeline) json.begin_object().value("t_s", t).value("state", s).end_object();
-  json.end_array();
-  json.begin_array("refusals");
-  for (const auto& s : r.refusals) json.value(nullptr, s);
-  json.end_array();
-  json.begin_array("failures");
-  for (const auto& s : r.failures) json.value(nullptr, s);
-  json.end_array();
-  json.end_object();
+JsonReport fly_json(const FlyConfig& config, const FlyResult& r) {
+  JsonReport report = {{"tracking_rms_m", r.tracking_rms_m},
+                       {"max_truth_deviation_m", r.max_truth_deviation_m},
+                       {"min_clearance_m", r.min_clearance_m},
+                       {"touchdown_speed_mps", r.touchdown_speed_mps},
+                       {"states", r.states},
+                       {"mission", r.mission},
+                       {"seed", config.seed},
+                       {"observer", config.observer},
+                       {"mission_complete", r.mission_complete},
+                       {"crashed", r.crashed},
+                       {"tracking_max_m", r.tracking_max_m},
+                       {"estimate_rms_m", r.estimate_rms_m},
+                       {"emergency_latency_s", r.emergency_latency_s},
+                       {"disturbance_max_deviation_m", r.disturbance_max_deviation_m},
+                       {"disturbance_final_error_m", r.disturbance_final_error_m},
+                       {"control_allocations", r.control_allocations},
+                       {"flight_s", r.flight_s},
+                       {"wall_s", r.wall_s}};
+  JsonReport timeline = JsonReport::array();
+  for (const auto& [t, s] : r.timeline) timeline.push_back({{"t_s", t}, {"state", s}});
+  report["timeline"] = timeline;
+  report["refusals"] = r.refusals;
+  report["failures"] = r.failures;
+  return report;
 }
 
 void print_fly_summary(const FlyConfig& config, const FlyResult& r) {

@@ -4,12 +4,12 @@
 #include <string>
 
 #include "tests/sim/closed_loop_flight.hpp"
-#include "tests/sim/json_writer.hpp"
+#include "tests/sim/json_report.hpp"
 
 namespace navbox::sim {
 
-/// One run as a JSON object (the keys first).
-void write_fly_json(JsonWriter& json, const FlyConfig& config, const FlyResult& r);
+/// One run as a JSON object (the mission's figures first).
+JsonReport fly_json(const FlyConfig& config, const FlyResult& r);
 void print_fly_summary(const FlyConfig& config, const FlyResult& r);
 /// Truth, estimate and reference; tracking and estimate error; the
 /// state-machine timeline. Throws std::runtime_error if it cannot be written.

@@ -18,71 +18,56 @@ Trend position_trend(const LandmarkResult& r) {
 
 KsTest leg_peaks_ks(const LandmarkResult& r) { return ks_two_sample(r.leg_peaks_m[0], r.leg_peaks_m[1]); }
 
-void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r) {
-  json.begin_object()
-      .value("scenario", "lr24h")
-      .value("seed", static_cast<unsigned long long>(config.seed))
-      .value("sim_hours", r.sim_hours)
-      .value("wall_s", r.wall_s)
-      .value("switches", r.counters.switches)
-      .value("targets_reached", r.targets_reached)
-      .value("switch_rotation", estimation::rotation_name(config.rotation))
-      .value("gravity_pseudo_measurement", config.gravity)
-      .value("first_estimate_jacobians", config.first_estimate_jacobians);
-  json.begin_object("nees")
-      .value("position", r.stats.position.nees_mean())
-      .value("velocity", r.stats.velocity.nees_mean())
-      .value("attitude", r.stats.attitude.nees_mean())
-      .end_object();
-  json.begin_object("max_3sigma");
+JsonReport landmark_json(const LandmarkConfig& config, const LandmarkResult& r) {
+  JsonReport report = {{"scenario", "lr24h"},
+                       {"seed", config.seed},
+                       {"sim_hours", r.sim_hours},
+                       {"wall_s", r.wall_s},
+                       {"switches", r.counters.switches},
+                       {"targets_reached", r.targets_reached},
+                       {"switch_rotation", estimation::rotation_name(config.rotation)},
+                       {"gravity_pseudo_measurement", config.gravity},
+                       {"first_estimate_jacobians", config.first_estimate_jacobians}};
+  report["nees"] = {{"position", r.stats.position.nees_mean()},
+                    {"velocity", r.stats.velocity.nees_mean()},
+                    {"attitude", r.stats.attitude.nees_mean()}};
   const char* names[2] = {"first_half", "second_half"};
-  for (int h = 0; h < 2; ++h) {
-    json.begin_object(names[h])
-        .value("position_m", r.halves[std::size_t(h)].position_3sigma_m)
-        .value("yaw_rad", r.halves[std::size_t(h)].yaw_3sigma_rad)
-        .end_object();
+  JsonReport max_3sigma = JsonReport::object();
+  for (std::size_t h = 0; h < 2; ++h) {
+    max_3sigma[names[h]] = {{"position_m", r.halves[h].position_3sigma_m}, {"yaw_rad", r.halves[h].yaw_3sigma_rad}};
   }
   std::vector<double> position, yaw;
   for (const HalfMaxima& m : r.hourly) {
     position.push_back(m.position_3sigma_m);
     yaw.push_back(m.yaw_3sigma_rad);
   }
-  json.begin_object("per_hour").array("position_m", position).array("yaw_rad", yaw).end_object();
+  max_3sigma["per_hour"] = {{"position_m", position}, {"yaw_rad", yaw}};
   const Trend trend = position_trend(r);
-  json.begin_object("per_hour_trend_position")
-      .value("slope_m_per_h", trend.slope_per_h)
-      .value("sigma_m_per_h", trend.sigma_per_h)
-      .value("hours", trend.samples)
-      .end_object();
-  json.end_object();
-  json.begin_object("leg_peaks_3sigma_position");
-  for (int h = 0; h < 2; ++h) {
-    const PeakSpread s = peak_spread(r.leg_peaks_m[std::size_t(h)]);
-    json.begin_object(names[h])
-        .value("legs", s.legs)
-        .value("median_m", s.median_m)
-        .value("sd_m", s.sd_m)
-        .value("max_m", s.max_m)
-        .end_object();
+  max_3sigma["per_hour_trend_position"] = {{"slope_m_per_h", trend.slope_per_h},
+                                           {"sigma_m_per_h", trend.sigma_per_h},
+                                           {"hours", trend.samples}};
+  report["max_3sigma"] = max_3sigma;
+  JsonReport leg_peaks = JsonReport::object();
+  for (std::size_t h = 0; h < 2; ++h) {
+    const PeakSpread s = peak_spread(r.leg_peaks_m[h]);
+    leg_peaks[names[h]] = {{"legs", s.legs}, {"median_m", s.median_m}, {"sd_m", s.sd_m}, {"max_m", s.max_m}};
   }
   const KsTest ks = leg_peaks_ks(r);
-  json.value("ks_d", ks.d).value("ks_p", ks.p).end_object();
-  json.begin_object("rmse")
-      .value("position_m", r.stats.position.rmse_norm())
-      .value("velocity_mps", r.stats.velocity.rmse_norm())
-      .value("attitude_rad", r.stats.attitude.rmse_norm())
-      .end_object();
-  json.begin_object("within_3sigma")
-      .value("position", r.stats.position.within_3sigma())
-      .value("velocity", r.stats.velocity.within_3sigma())
-      .value("attitude", r.stats.attitude.within_3sigma())
-      .end_object();
-  json.value("psd_violations", static_cast<unsigned long long>(r.psd_violations))
-      .value("diverged", r.diverged)
-      .value("max_slots", r.max_slots)
-      .value("filter_heap_allocations", static_cast<unsigned long long>(r.filter_allocations));
-  write_counters_json(json, r.counters, r.rejections);
-  json.end_object();
+  leg_peaks["ks_d"] = ks.d;
+  leg_peaks["ks_p"] = ks.p;
+  report["leg_peaks_3sigma_position"] = leg_peaks;
+  report["rmse"] = {{"position_m", r.stats.position.rmse_norm()},
+                    {"velocity_mps", r.stats.velocity.rmse_norm()},
+                    {"attitude_rad", r.stats.attitude.rmse_norm()}};
+  report["within_3sigma"] = {{"position", r.stats.position.within_3sigma()},
+                             {"velocity", r.stats.velocity.within_3sigma()},
+                             {"attitude", r.stats.attitude.within_3sigma()}};
+  report["psd_violations"] = r.psd_violations;
+  report["diverged"] = r.diverged;
+  report["max_slots"] = r.max_slots;
+  report["filter_heap_allocations"] = r.filter_allocations;
+  add_counters_json(report, r.counters, r.rejections);
+  return report;
 }
 
 void print_landmark_summary(const LandmarkResult& r) {

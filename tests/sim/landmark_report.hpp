@@ -4,7 +4,7 @@
 #include <string>
 
 #include "tests/sim/hourly_trend.hpp"
-#include "tests/sim/json_writer.hpp"
+#include "tests/sim/json_report.hpp"
 #include "tests/sim/leg_peaks.hpp"
 #include "tests/sim/landmark_scenario.hpp"
 
@@ -14,7 +14,7 @@ namespace navbox::sim {
 Trend position_trend(const LandmarkResult& r);
 /// Whether the leg peaks of the two halves come from one distribution.
 KsTest leg_peaks_ks(const LandmarkResult& r);
-void write_landmark_json(JsonWriter& json, const LandmarkConfig& config, const LandmarkResult& r);
+JsonReport landmark_json(const LandmarkConfig& config, const LandmarkResult& r);
 void print_landmark_summary(const LandmarkResult& r);
 void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r);
 

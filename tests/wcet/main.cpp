@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -17,7 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "tests/sim/cli_args.hpp"
+#include <CLI/CLI.hpp>
+
 #include "tests/unit/alloc_counter.hpp"
 #include "tests/wcet/callgrind_probe.hpp"
 #include "tests/wcet/measurement_env.hpp"
@@ -32,42 +34,15 @@ namespace {
 
 using navbox::wcet::Step;
 
-constexpr const char* kHelp =
-    R"(navbox-wcet: worst-case execution time report of the LR-INS RT steps
-
-Drives every RT step of the filter (strapdown, prediction, clone, marginalization,
-delta-pose update, PRF augmentation, reference switch, and the thesis' worst cycle)
-through its worst case at full capacity (99 states), many times, warm and with the
-caches flushed, and prints a Markdown table: min / median / p99 / max in us,
-instruction counts, a Cortex-A8 (OMAP3730 @ 1 GHz) estimate and the worst cycle
-against the 1 ms period. Build in Release for meaningful numbers.
-
-Usage: navbox-wcet [options]
-  --runs N               timed runs per step and mode (default 100)
-  --double | --float     scalar of the filter (default --double)
-  --warm | --cold        only warm runs / only runs after a cache flush (default both)
-  --imu-per-cycle K      IMU samples per filter cycle (default 10: filter at 100 Hz)
-  --json FILE            write the report as JSON
-  --markdown FILE        write the Markdown table to FILE (it is printed to stdout anyway)
-  --cpu C                pin to CPU C (default: the last CPU this process may use)
-  --no-fifo              do not try SCHED_FIFO for the timed sections
-  --fifo-priority P      SCHED_FIFO priority (default 80)
-  --cold-split           also time each step after a flush and one untimed run on a
-                         copy of its state (code warm, its state cold): splits the
-                         cold penalty into code and data (a diagnostic table)
-  --llc-bytes N          last-level cache size to flush (default: from sysfs/sysconf);
-                         cold runs write a buffer of 2 N bytes before each run
-  --instructions-from F  take instruction counts from F (written by a --callgrind run)
-  --callgrind            count instructions under callgrind (no timing); run as
-                         valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
-                           --toggle-collect=navbox_wcet_measured --callgrind-out-file=OUT \
-                           navbox-wcet --callgrind --callgrind-out OUT --counts-out F
-  --callgrind-out OUT    the --callgrind-out-file given to valgrind (default navbox-wcet.callgrind)
-  --counts-out F         where --callgrind writes the counts (default OUT.counts)
-  --help                 this text
-Progress goes to stderr. Exit status 0 when every step did what it claims
-(clone taken, update applied, ...) and allocated nothing, 1 otherwise, 2 on usage errors.
-)";
+constexpr const char* kDescription =
+    "navbox-wcet measures the worst-case execution times of the LR-INS RT steps: it drives every RT step "
+    "of the filter (strapdown, prediction, clone, marginalization, delta-pose update, PRF augmentation, "
+    "reference switch, and the thesis' worst cycle) through its worst case at full capacity (99 states), "
+    "many times, warm and with the caches flushed, and prints a Markdown table: min / median / p99 / max "
+    "in us, instruction counts (perf counters, or callgrind where a virtual machine refuses them), a "
+    "Cortex-A8 (OMAP3730 @ 1 GHz) estimate and the worst cycle against the 1 ms period. Build in Release "
+    "for meaningful numbers. Progress goes to stderr. Exit status 0 when every step did what it claims "
+    "(clone taken, update applied, ...) and allocated nothing, 1 otherwise, 2 on a bad command line.";
 
 struct Config {
   int runs = 100;
@@ -87,51 +62,57 @@ struct Config {
   std::string exe;
 };
 
-Config parse(int argc, char** argv) {
-  const navbox::sim::CliArgs a(argc, argv, 1,
-                               {"runs", "imu-per-cycle", "json", "markdown", "cpu", "fifo-priority",
-                                "llc-bytes", "instructions-from", "callgrind-out", "counts-out"},
-                               {"help", "float", "double", "warm", "cold", "no-fifo", "callgrind", "cold-split"});
-  Config c;
-  c.exe = argv[0];
-  if (a.has("help")) {
-    std::fputs(kHelp, stdout);
-    std::exit(0);
-  }
-  if (a.has("float") && a.has("double"))
-    throw std::invalid_argument("give --float or --double, not both");
-  if (a.has("warm") && a.has("cold"))
-    throw std::invalid_argument("give --warm or --cold, or neither for both");
-  c.is_float = a.has("float");
-  if (a.has("warm")) c.cold = false;
-  if (a.has("cold")) c.warm = false;
-  c.cold_split = a.has("cold-split");
-  if (c.cold_split && !c.cold) throw std::invalid_argument("--cold-split needs the cold runs: leave out --warm");
-  const double runs = a.number("runs", c.runs);
-  if (!(runs >= 1 && runs <= 1e6))
-    throw std::invalid_argument("--runs must be between 1 and 1000000");
-  c.runs = int(runs);
-  const double k = a.number("imu-per-cycle", c.imu_per_cycle);
-  if (!(k >= 1 && k <= 100))
-    throw std::invalid_argument("--imu-per-cycle must be between 1 and 100");
-  c.imu_per_cycle = int(k);
-  c.json_path = a.text("json");
-  c.markdown_path = a.text("markdown");
-  c.cpu = int(a.number("cpu", -1));
-  c.fifo = !a.has("no-fifo");
-  const double prio = a.number("fifo-priority", c.fifo_priority);
-  if (!(prio >= 1 && prio <= 99))
-    throw std::invalid_argument("--fifo-priority must be between 1 and 99");
-  c.fifo_priority = int(prio);
-  const double llc = a.number("llc-bytes", 0);
-  if (llc < 0 || (llc > 0 && llc < 4096))
-    throw std::invalid_argument("--llc-bytes must be at least 4096");
-  c.llc_bytes = std::size_t(llc);
-  c.instructions_from = a.text("instructions-from");
-  c.callgrind = a.has("callgrind");
-  c.callgrind_out = a.text("callgrind-out", c.callgrind_out);
-  c.counts_out = a.text("counts-out", c.callgrind_out + ".counts");
-  return c;
+/// The command line's options, bound to `c`.
+void add_options(CLI::App& app, Config& c) {
+  app.add_option("--runs", c.runs, "timed runs per step and mode")->check(CLI::Range(1, 1000000));
+  CLI::Option* is_float = app.add_flag("--float", c.is_float, "the filter in float");
+  CLI::Option* is_double = app.add_flag("--double")->description("the filter in double (the default)");
+  is_float->excludes(is_double);
+  CLI::Option* warm = app.add_flag("--warm")->description("only warm runs (default: warm and cold)");
+  CLI::Option* cold = app.add_flag("--cold")->description("only runs after a cache flush (default: warm and cold)");
+  warm->excludes(cold);
+  app.add_option("--imu-per-cycle", c.imu_per_cycle, "IMU samples per filter cycle (10: filter at 100 Hz)")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--json", c.json_path, "write the report as JSON to FILE")->option_text("FILE");
+  app.add_option("--markdown", c.markdown_path, "write the Markdown table to FILE (it goes to stdout anyway)")
+      ->option_text("FILE");
+  app.add_option("--cpu", c.cpu, "pin to CPU C (default: the last CPU this process may use)")
+      ->option_text("C")
+      ->default_str("");
+  app.add_flag("--no-fifo")->description("do not try SCHED_FIFO for the timed sections");
+  app.add_option("--fifo-priority", c.fifo_priority, "SCHED_FIFO priority")->check(CLI::Range(1, 99));
+  CLI::Option* cold_split = app.add_flag(
+      "--cold-split", c.cold_split,
+      "also time each step after a flush and one untimed run on a copy of its state (code warm, its state "
+      "cold): splits the cold penalty into code and data (a diagnostic table)");
+  cold_split->excludes(warm);
+  app.add_option("--llc-bytes", c.llc_bytes,
+                 "last-level cache size to flush (default: from sysfs/sysconf); cold runs write a buffer of "
+                 "2 N bytes before each run")
+      ->option_text("N")
+      ->default_str("")
+      ->check(CLI::Range(std::size_t{4096}, std::numeric_limits<std::size_t>::max()));
+  app.add_option("--instructions-from", c.instructions_from,
+                 "take instruction counts from F (written by a --callgrind run)")
+      ->option_text("F");
+  app.add_flag("--callgrind", c.callgrind,
+               "count instructions under callgrind (no timing); run as valgrind --tool=callgrind "
+               "--instr-atstart=no --collect-atstart=no --toggle-collect=navbox_wcet_measured "
+               "--callgrind-out-file=OUT navbox-wcet --callgrind --callgrind-out OUT --counts-out F");
+  app.add_option("--callgrind-out", c.callgrind_out, "the --callgrind-out-file given to valgrind")
+      ->option_text("OUT");
+  app.add_option("--counts-out", c.counts_out, "where --callgrind writes the counts (default OUT.counts)")
+      ->option_text("F")
+      ->default_str("");
+}
+
+/// The configuration from the parsed command line.
+void finish(const CLI::App& app, Config& c, const char* exe) {
+  c.exe = exe;
+  if (app.count("--warm") > 0) c.cold = false;
+  if (app.count("--cold") > 0) c.warm = false;
+  c.fifo = app.count("--no-fifo") == 0;
+  if (c.counts_out.empty()) c.counts_out = c.callgrind_out + ".counts";
 }
 
 std::string cpu_model() {
@@ -370,12 +351,18 @@ int run(const Config& c) {
 
 int main(int argc, char** argv) {
   Config c;
+  CLI::App app(kDescription, "navbox-wcet");
+  app.option_defaults()->always_capture_default();
+  add_options(app, c);
   try {
-    c = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "navbox-wcet: %s\n", e.what());
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "navbox-wcet: %s\nRun 'navbox-wcet --help' for the options.\n", e.what());
     return 2;
   }
+  finish(app, c, argv[0]);
   try {
     return c.is_float ? run<float>(c) : run<double>(c);
   } catch (const std::exception& e) {

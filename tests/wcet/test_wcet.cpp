@@ -4,15 +4,53 @@
 // not do its work being caught, and the Cortex-A8 estimate's scaling.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "tests/unit/alloc_counter.hpp"
 #include "tests/wcet/callgrind_probe.hpp"
 #include "tests/wcet/wcet_report.hpp"
+#include "tests/wcet/wcet_report_check.hpp"
 #include "tests/wcet/wcet_steps.hpp"
 
 namespace navbox::wcet {
 namespace {
+
+/// A report as navbox-wcet writes it, with every checked step timed.
+nlohmann::json complete_report() {
+  Report r;
+  for (const std::string& name : checked_steps()) {
+    StepResult s;
+    s.name = name;
+    s.what = "a step";
+    s.warm = TimeSummary{.runs = 3, .min_us = 1.0, .median_us = 2.0, .p99_us = 3.0, .max_us = 4.0};
+    s.instructions = 1000;
+    r.steps.push_back(s);
+  }
+  return nlohmann::json::parse(json(r));
+}
+
+TEST(WcetReportCheck, PassesACompleteReport) { EXPECT_NO_THROW(check_wcet_report(complete_report())); }
+
+TEST(WcetReportCheck, FailsWhenAKeyIsMissing) {
+  nlohmann::json no_worst_cycle = complete_report();
+  no_worst_cycle.erase("worst_cycle_us");
+  EXPECT_THROW(check_wcet_report(no_worst_cycle), std::runtime_error);
+  nlohmann::json no_p99 = complete_report();
+  no_p99.at("steps").at("marginalize").erase("p99_us");
+  EXPECT_THROW(check_wcet_report(no_p99), std::runtime_error);
+  nlohmann::json no_step = complete_report();
+  no_step.at("steps").erase("worst_cycle");
+  EXPECT_THROW(check_wcet_report(no_step), std::runtime_error);
+}
+
+TEST(WcetReportCheck, FailsOnAWrongPeriod) {
+  nlohmann::json report = complete_report();
+  report["period_us"] = 2000;
+  EXPECT_THROW(check_wcet_report(report), std::runtime_error);
+}
 
 TEST(WcetStatistics, NearestRank) {
   std::vector<double> s;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "tests/sim/json_writer.hpp"
+#include <nlohmann/json.hpp>
 
 namespace navbox::wcet {
 
@@ -200,75 +200,63 @@ std::string markdown(const Report& r) {
 }
 
 std::string json(const Report& r) {
-  sim::JsonWriter j;
-  j.begin_object();
-  j.value("tool", "navbox-wcet");
-  j.value("scalar", r.scalar);
-  j.value("states", 99);
-  j.value("period_us", r.period_us);
-  j.value("target_us", r.target_us);
-  j.value("imu_per_cycle", r.imu_per_cycle);
-  j.value("runs", r.runs);
-  j.value("timed", r.timed);
-  j.begin_object("machine");
-  j.value("cpu_model", r.cpu_model);
-  j.value("pinned_cpu", r.pinned_cpu);
-  j.value("scheduling", r.scheduling);
-  j.value("memory_locked", r.memory_locked);
-  j.value("llc_bytes", static_cast<unsigned long long>(r.llc_bytes));
-  j.value("llc_source", r.llc_source);
-  j.value("flush_bytes", static_cast<unsigned long long>(r.flush_bytes));
-  j.value("build_type", r.build_type);
-  j.end_object();
-  j.value("instructions_source", r.instructions_source);
-  j.begin_object("steps");
+  nlohmann::ordered_json report = {{"tool", "navbox-wcet"},
+                                   {"scalar", r.scalar},
+                                   {"states", 99},
+                                   {"period_us", r.period_us},
+                                   {"target_us", r.target_us},
+                                   {"imu_per_cycle", r.imu_per_cycle},
+                                   {"runs", r.runs},
+                                   {"timed", r.timed}};
+  report["machine"] = {{"cpu_model", r.cpu_model},
+                       {"pinned_cpu", r.pinned_cpu},
+                       {"scheduling", r.scheduling},
+                       {"memory_locked", r.memory_locked},
+                       {"llc_bytes", r.llc_bytes},
+                       {"llc_source", r.llc_source},
+                       {"flush_bytes", r.flush_bytes},
+                       {"build_type", r.build_type}};
+  report["instructions_source"] = r.instructions_source;
+  nlohmann::ordered_json steps = nlohmann::ordered_json::object();
   for (const auto& s : r.steps) {
-    j.begin_object(s.name.c_str());
-    j.value("what", s.what);
+    nlohmann::ordered_json step = {{"what", s.what}};
     if (r.timed) {
-      j.value("min_us", s.best_min_us());
-      j.value("median_us", s.worst_median_us());
-      j.value("p99_us", s.worst_p99_us());
-      j.value("max_us", s.worst_max_us());
+      step["min_us"] = s.best_min_us();
+      step["median_us"] = s.worst_median_us();
+      step["p99_us"] = s.worst_p99_us();
+      step["max_us"] = s.worst_max_us();
       for (const auto* mode : {"warm", "cold", "cold_code_warm"}) {
         const std::string name = mode;
         const auto& t = name == "warm" ? s.warm : name == "cold" ? s.cold : s.cold_code_warm;
         if (!t) continue;
-        j.begin_object(mode);
-        j.value("runs", t->runs);
-        j.value("min_us", t->min_us);
-        j.value("median_us", t->median_us);
-        j.value("p99_us", t->p99_us);
-        j.value("max_us", t->max_us);
-        j.end_object();
+        step[name] = {{"runs", t->runs},
+                      {"min_us", t->min_us},
+                      {"median_us", t->median_us},
+                      {"p99_us", t->p99_us},
+                      {"max_us", t->max_us}};
       }
     }
     if (s.instructions) {
-      j.value("instructions", static_cast<unsigned long long>(*s.instructions));
+      step["instructions"] = *s.instructions;
       const A8Estimate e = a8_estimate(*s.instructions, r.scalar == "float");
-      j.begin_object("a8_estimate_us");
-      j.value("low", e.low_us);
-      j.value("mid", e.mid_us);
-      j.value("high", e.high_us);
-      j.end_object();
+      step["a8_estimate_us"] = {{"low", e.low_us}, {"mid", e.mid_us}, {"high", e.high_us}};
     } else {
-      j.value("instructions", std::nan(""));  // written as null
+      step["instructions"] = nullptr;
     }
-    j.value("allocations", static_cast<unsigned long long>(s.allocations));
-    j.end_object();
+    step["allocations"] = s.allocations;
+    steps[s.name] = step;
   }
-  j.end_object();
+  report["steps"] = steps;
   if (r.timed) {
     const StepResult* w = r.worst_cycle();
     const double wc = w != nullptr ? w->worst_max_us() : std::nan("");
-    j.value("worst_cycle_step", w != nullptr ? w->name : std::string());
-    j.value("worst_cycle_us", wc);
-    j.value("worst_cycle_fraction_of_period", wc / r.period_us);
-    j.value("target_met", w != nullptr && wc <= r.target_us);
+    report["worst_cycle_step"] = w != nullptr ? w->name : std::string();
+    report["worst_cycle_us"] = wc;  // null when there is no worst cycle
+    report["worst_cycle_fraction_of_period"] = wc / r.period_us;
+    report["target_met"] = w != nullptr && wc <= r.target_us;
   }
-  j.value("a8_assumptions", a8_assumptions(r.scalar == "float"));
-  j.end_object();
-  return j.str();
+  report["a8_assumptions"] = a8_assumptions(r.scalar == "float");
+  return report.dump(2);
 }
 
 }  // namespace navbox::wcet
