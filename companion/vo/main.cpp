@@ -23,13 +23,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (options.help) {
-    std::fputs(navbox::vo::kVoUsage, stdout);
+    std::fputs(navbox::vo::vo_help().c_str(), stdout);
     return 0;
   }
   if (options.source == navbox::vo::VoSource::kCamera) {
     std::fprintf(stderr,
-                 "navbox-vo: --source camera is not implemented yet (it needs the stereo daemon); "
-                 "use --source sim with navbox-rt on pc-sim\n");
+                 "navbox-vo: --source camera needs the stereo camera daemon, which this build does not "
+                 "contain; use --source sim with navbox-rt on pc-sim\n");
     return 2;
   }
 

@@ -1,4 +1,4 @@
-// Command line of navbox-vo: what it parses into, and the usage text.
+// Command line of navbox-vo (CLI11): what it parses into, and its help text.
 #pragma once
 
 #include <cstdint>
@@ -22,10 +22,11 @@ struct VoOptions {
   bool help = false;
 };
 
-/// Parse argv. On failure returns false and sets error to a message that
-/// tells the user what to do.
+/// Parse argv. On failure returns false and sets error to CLI11's message and
+/// what to run for help. --help sets out.help and returns true.
 bool parse_vo_options(int argc, const char* const* argv, VoOptions& out, std::string& error);
 
-extern const char* const kVoUsage;
+/// The --help text.
+std::string vo_help();
 
 }  // namespace navbox::vo

@@ -3,6 +3,9 @@
 # and DeadlineMonitor), with the thesis load, an LR-INS load thread and a
 # Fig. 6 style histogram plot. compare_cyclictest.sh runs it beside cyclictest.
 
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
 # The tool's testable parts (also linked by navbox-test-executive).
 add_library(navbox_latency_core STATIC
   latency_options.cpp
@@ -10,7 +13,8 @@ add_library(navbox_latency_core STATIC
   latency_report.cpp
   histogram_plot.cpp)
 target_include_directories(navbox_latency_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(navbox_latency_core PUBLIC navbox_rt_core navbox_hal_linux navbox_plot Threads::Threads)
+target_link_libraries(navbox_latency_core PUBLIC navbox_rt_core navbox_hal_linux navbox_plot nlohmann_json::nlohmann_json
+                                          Threads::Threads PRIVATE CLI11::CLI11)
 navbox_target_defaults(navbox_latency_core)
 
 add_executable(navbox-latency

@@ -150,17 +150,22 @@ std::string FilterLoad::summary_line() const {
   return line;
 }
 
-std::string FilterLoad::summary_json() const {
+nlohmann::ordered_json FilterLoad::summary_json() const {
   const auto& e = cycle_probe_.local().execution;
-  char json[400];
-  std::snprintf(json, sizeof json,
-                "{\"rate_hz\": %.1f, \"skipped_periods\": %" PRIu64 ", \"cycles\": %" PRIu64 ", \"run_s\": %.3f, \"replays\": %" PRIu64
-                ", \"max_slots\": %d, \"slot_capacity\": %d, \"cycle_min_ns\": %" PRId64 ", \"cycle_mean_ns\": %.0f, "
-                "\"cycle_p50_ns\": %" PRId64 ", \"cycle_p99_ns\": %" PRId64 ", \"cycle_max_ns\": %" PRId64
-                ", \"refused_inputs\": %" PRIu64 "}",
-                rate_hz_, overruns_, cycles_, run_s_, replays_, max_slots_, estimation::kMaxSlots, e.count ? e.min_ns : 0, e.mean_ns(),
-                e.p50_ns(), e.p99_ns(), e.max_ns, refused_inputs_);
-  return json;
+  const auto rounded = [](double v, double scale) { return std::round(v * scale) / scale; };
+  return {{"rate_hz", rounded(rate_hz_, 10.0)},
+          {"skipped_periods", overruns_},
+          {"cycles", cycles_},
+          {"run_s", rounded(run_s_, 1000.0)},
+          {"replays", replays_},
+          {"max_slots", max_slots_},
+          {"slot_capacity", estimation::kMaxSlots},
+          {"cycle_min_ns", e.count ? e.min_ns : 0},
+          {"cycle_mean_ns", std::round(e.mean_ns())},
+          {"cycle_p50_ns", e.p50_ns()},
+          {"cycle_p99_ns", e.p99_ns()},
+          {"cycle_max_ns", e.max_ns},
+          {"refused_inputs", refused_inputs_}};
 }
 
 }  // namespace navbox::latency

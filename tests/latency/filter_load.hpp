@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "rt_core/estimation/lr_ins.hpp"
 #include "rt_core/executive/execution_probe.hpp"
 
@@ -30,7 +32,7 @@ class FilterLoad {
   static void body(void* self);  ///< thread entry (arg: a FilterLoad*)
 
   [[nodiscard]] std::string summary_line() const;  ///< "# filter: ..." after the join
-  [[nodiscard]] std::string summary_json() const;
+  [[nodiscard]] nlohmann::ordered_json summary_json() const;
 
   struct Tick {
     estimation::ImuSample imu;

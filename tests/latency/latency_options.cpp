@@ -1,20 +1,14 @@
 // Parsing of navbox-latency's command line (see latency_options.hpp).
 #include "latency_options.hpp"
 
-#include <cctype>
 #include <cstdlib>
 #include <stdexcept>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
 
 namespace navbox::latency {
 namespace {
-
-bool is_number(const char* s) {
-  if (s == nullptr || *s == '\0') return false;
-  for (const char* c = s; *c != '\0'; ++c) {
-    if (!std::isdigit(static_cast<unsigned char>(*c))) return false;
-  }
-  return true;
-}
 
 long long integer(const std::string& option, const std::string& text, long long lo, long long hi) {
   char* end = nullptr;
@@ -73,150 +67,190 @@ double parse_duration_s(const std::string& text) {
   return v * scale;
 }
 
+namespace {
+
+constexpr const char* kDescription =
+    "navbox-latency measures the wake-up latency of periodic RT threads built from navbox's own executive "
+    "(PosixRtThread + PeriodicTimer + DeadlineMonitor over the Linux clock), with cyclictest's options and "
+    "output formats so that the two compare line by line; it can generate the thesis load (Paper 3 sec. 3.2) "
+    "and run an LR-INS filter beside the measuring threads, and it draws -h histogram files as a PNG like the "
+    "thesis' Fig. 6. The thesis' invocation: navbox-latency -t 4 -p 75 -h 500 -i 1000 -D 1h --load -m";
+
+/// "all" (the option given without a value) or what CLI11 parsed.
+constexpr const char* kWithoutValue = "all";
+
+/// The options kept as text by CLI11 and turned into LatencyOptions after it ran.
+struct TextOptions {
+  std::string threads, cpus, duration, load_only;
+  std::vector<std::string> plot_inputs;
+};
+
+CLI::Validator duration_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          (void)parse_duration_s(text);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+      },
+      "TIME");
+}
+
+CLI::Validator thread_count_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == kWithoutValue) return std::string();
+        try {
+          (void)integer("-t", text, 1, 1024);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+      },
+      "");
+}
+
+CLI::Validator cpu_list_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text == kWithoutValue) return std::string();
+        try {
+          (void)cpu_list(text);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+      },
+      "");
+}
+
+void add_latency_options(CLI::App& app, LatencyOptions& o, TextOptions& t) {
+  app.set_help_flag("--help", "this text (-? too)");  // -h is cyclictest's histogram
+  app.option_defaults()->always_capture_default();
+  app.add_option("-t,--threads", t.threads, "threads (without NUM: one per online CPU; default 1)")
+      ->option_text("[NUM]")
+      ->expected(0, 1)
+      ->default_str(kWithoutValue)
+      ->check(thread_count_check());
+  app.add_option("-p,--priority", o.priority, "SCHED_FIFO priority of the threads (1..99; 0, the default: SCHED_OTHER)")
+      ->option_text("PRIO")
+      ->check(CLI::Range(0, 99));
+  app.add_option("-i,--interval", o.interval_us, "interval of thread 0 [us] (default 1000)")
+      ->option_text("US")
+      ->check(CLI::Range(std::int64_t{100}, std::int64_t{10'000'000}));
+  app.add_option("-d,--distance", o.distance_us, "interval distance between threads without -h [us] (default 500)")
+      ->option_text("US")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{10'000'000}));
+  app.add_option("-l,--loops", o.loops, "cycles per thread (default 0: endless)")
+      ->option_text("LOOPS")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1'000'000'000'000}));
+  app.add_option("-D,--duration", t.duration, "run time: seconds, or with m/h/d suffix (30, 5m, 1h)")
+      ->option_text("TIME")
+      ->check(duration_check());
+  CLI::Option* histogram =
+      app.add_option("-h,--histogram", o.histogram_us, "print a latency histogram up to US microseconds after the run")
+          ->option_text("US")
+          ->check(CLI::Range(1, 1'000'000));
+  app.add_option("-a,--affinity", t.cpus, "pin thread N to CPU N, or to CPUSET round robin (2, 0,3, 3-5,0)")
+      ->option_text("[CPUSET]")
+      ->expected(0, 1)
+      ->default_str(kWithoutValue)
+      ->check(cpu_list_check());
+  app.add_flag("-m,--mlockall", o.mlockall, "mlockall(MCL_CURRENT|MCL_FUTURE)");
+  app.add_flag("-q,--quiet", o.quiet, "print only the summary at the end");
+  app.add_option("--json", o.json_path,
+                 "write the results as JSON to FILE (cyclictest's layout plus navbox's DeadlineMonitor figures)")
+      ->option_text("FILE");
+  app.add_option("--histfile", o.histfile, "write the -h histogram to FILE instead of stdout")
+      ->option_text("FILE")
+      ->needs(histogram);
+  app.add_flag("--default-system", o.default_system, "do not set /dev/cpu_dma_latency to 0 (cyclictest's option)");
+  app.add_flag("--strict", o.strict,
+               "fail if SCHED_FIFO, affinity or mlockall is refused (default: run anyway and say what was refused)");
+  app.add_flag("--load", o.load,
+               "generate the thesis load (Paper 3 sec. 3.2: file-system traversal, whetstone FPU, 819 Hz device "
+               "polling) in child processes while measuring");
+  app.add_option("--load-fpu", o.load_fpu, "whetstone processes of the load (default 1)")
+      ->option_text("N")
+      ->check(CLI::Range(0, 64));
+  app.add_option("--load-only", t.load_only, "generate that load for TIME and exit (to load another tool)")
+      ->option_text("TIME")
+      ->check(duration_check());
+  app.add_flag("--with-filter", o.with_filter,
+               "also run an LR-INS filter (LrIns<double>, clone slots nearly full) in its own thread while the "
+               "threads measure");
+  app.add_option("--filter-rate", o.filter_rate_hz,
+                 "0 (default): the filter runs flat out, a whole CPU, as SCHED_OTHER; HZ > 0: in real time, one cycle per "
+                 "1/HZ s (navbox-rt: 100), as SCHED_FIFO one below -p")
+      ->option_text("HZ")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--filter-priority", o.filter_priority,
+                 "the filter thread's priority (0: SCHED_OTHER; a flat-out SCHED_FIFO thread is throttled by the "
+                 "kernel's sched_rt_runtime_us and starves its CPU: avoid)")
+      ->option_text("P")
+      ->default_str("")
+      ->check(CLI::Range(0, 99));
+  CLI::Option* plot_input = app.add_option("--plot-input", t.plot_inputs,
+                                           "a -h histogram file (navbox-latency's or cyclictest's) for --plot; "
+                                           "give it once per file")
+                                ->option_text("FILE[:LABEL]")
+                                ->expected(1);
+  app.add_option("--plot", o.plot_path, "draw the --plot-input histograms as a PNG like the thesis' Fig. 6, and exit")
+      ->option_text("PNG")
+      ->needs(plot_input);
+}
+
+/// The options CLI11 kept as text, turned into their values.
+void finish(const CLI::App& app, LatencyOptions& o, const TextOptions& t) {
+  if (app.count("-t") > 0) o.threads = t.threads == kWithoutValue ? -1 : static_cast<int>(integer("-t", t.threads, 1, 1024));
+  if (app.count("-a") > 0) {
+    if (t.cpus == kWithoutValue) {
+      o.affinity_all = true;
+    } else {
+      o.cpus = cpu_list(t.cpus);
+    }
+  }
+  if (!t.duration.empty()) o.duration_s = parse_duration_s(t.duration);
+  if (!t.load_only.empty()) o.load_only_s = parse_duration_s(t.load_only);
+  for (const std::string& v : t.plot_inputs) {
+    const std::size_t colon = v.find(':');
+    o.plot_inputs.push_back({v.substr(0, colon), colon == std::string::npos ? "" : v.substr(colon + 1)});
+  }
+}
+
+}  // namespace
+
 LatencyOptions parse_latency_options(int argc, char** argv) {
   LatencyOptions o;
+  std::vector<const char*> args;  // cyclictest's -? is --help
   for (int i = 0; i < argc; ++i) {
     if (i > 0) o.command_line += ' ';
     o.command_line += argv[i];
+    args.push_back(std::string_view(argv[i]) == "-?" ? "--help" : argv[i]);
   }
-  bool threads_per_cpu = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* next = i + 1 < argc ? argv[i + 1] : nullptr;
-    auto value = [&]() -> std::string {
-      if (next == nullptr) throw std::invalid_argument("option " + a + " needs a value (see --help)");
-      ++i;
-      return next;
-    };
-    // Attached forms as in getopt: -t4, -p80, -i1000, -h500, -a2.
-    std::string opt = a;
-    std::string attached;
-    if (a.size() > 2 && a[0] == '-' && a[1] != '-') {
-      opt = a.substr(0, 2);
-      attached = a.substr(2);
-    }
-    auto value_or_attached = [&]() -> std::string { return attached.empty() ? value() : attached; };
-
-    if (opt == "--help" || opt == "-?") {
-      o.help = true;
-    } else if (opt == "-t" || opt == "--threads") {
-      if (!attached.empty()) {
-        o.threads = static_cast<int>(integer("-t", attached, 1, 1024));
-      } else if (is_number(next)) {
-        o.threads = static_cast<int>(integer("-t", value(), 1, 1024));
-      } else {
-        threads_per_cpu = true;
-      }
-    } else if (opt == "-p" || opt == "--priority") {
-      o.priority = static_cast<int>(integer("-p", value_or_attached(), 0, 99));
-    } else if (opt == "-i" || opt == "--interval") {
-      o.interval_us = integer("-i", value_or_attached(), 100, 10'000'000);
-    } else if (opt == "-d" || opt == "--distance") {
-      o.distance_us = integer("-d", value_or_attached(), 0, 10'000'000);
-    } else if (opt == "-l" || opt == "--loops") {
-      o.loops = static_cast<std::uint64_t>(integer("-l", value_or_attached(), 0, 1'000'000'000'000LL));
-    } else if (opt == "-D" || opt == "--duration") {
-      o.duration_s = parse_duration_s(value_or_attached());
-    } else if (opt == "-h" || opt == "--histogram") {
-      o.histogram_us = static_cast<int>(integer("-h", value_or_attached(), 1, 1'000'000));
-    } else if (opt == "-a" || opt == "--affinity") {
-      if (!attached.empty()) {
-        o.cpus = cpu_list(attached);
-      } else if (next != nullptr && std::isdigit(static_cast<unsigned char>(next[0]))) {
-        o.cpus = cpu_list(value());
-      } else {
-        o.affinity_all = true;
-      }
-    } else if (opt == "-m" || opt == "--mlockall") {
-      o.mlockall = true;
-    } else if (opt == "-q" || opt == "--quiet") {
-      o.quiet = true;
-    } else if (opt == "--default-system") {
-      o.default_system = true;
-    } else if (opt == "--strict") {
-      o.strict = true;
-    } else if (opt == "--json") {
-      o.json_path = value();
-    } else if (opt == "--histfile") {
-      o.histfile = value();
-    } else if (opt.rfind("--histfile=", 0) == 0) {
-      o.histfile = opt.substr(11);
-    } else if (opt.rfind("--json=", 0) == 0) {
-      o.json_path = opt.substr(7);
-    } else if (opt == "--load") {
-      o.load = true;
-    } else if (opt == "--load-only") {
-      o.load_only_s = parse_duration_s(value());
-    } else if (opt == "--load-fpu") {
-      o.load_fpu = static_cast<int>(integer("--load-fpu", value(), 0, 64));
-    } else if (opt == "--with-filter") {
-      o.with_filter = true;
-    } else if (opt == "--filter-priority") {
-      o.filter_priority = static_cast<int>(integer("--filter-priority", value(), 0, 99));
-    } else if (opt == "--filter-rate") {
-      o.filter_rate_hz = static_cast<double>(integer("--filter-rate", value(), 0, 1000));
-    } else if (opt == "--plot") {
-      o.plot_path = value();
-    } else if (opt == "--plot-input") {
-      const std::string v = value();
-      const std::size_t colon = v.find(':');
-      o.plot_inputs.push_back({v.substr(0, colon), colon == std::string::npos ? "" : v.substr(colon + 1)});
-    } else {
-      throw std::invalid_argument("unknown option '" + a + "' (see navbox-latency --help)");
-    }
+  TextOptions t;
+  CLI::App app(kDescription, "navbox-latency");
+  add_latency_options(app, o, t);
+  try {
+    app.parse(static_cast<int>(args.size()), args.data());
+  } catch (const CLI::CallForHelp&) {
+    o.help = true;
+    return o;
+  } catch (const CLI::ParseError& e) {
+    throw std::invalid_argument(std::string(e.what()) + "\nRun 'navbox-latency --help' for the options.");
   }
-  if (!o.histfile.empty() && o.histogram_us == 0) {
-    throw std::invalid_argument("--histfile needs -h US (the histogram's range)");
-  }
-  if (threads_per_cpu) o.threads = -1;  // resolved against the online CPUs by the caller
-  if (!o.plot_path.empty() && o.plot_inputs.empty()) {
-    throw std::invalid_argument("--plot needs at least one --plot-input FILE[:LABEL] (a -h histogram file)");
-  }
+  finish(app, o, t);
   return o;
 }
 
-const char* latency_usage() {
-  return R"(navbox-latency: wake-up latency of periodic RT threads built from navbox's own
-executive (PosixRtThread + PeriodicTimer + DeadlineMonitor over the Linux clock),
-with cyclictest's options and output formats so that the two compare line by line.
-
-usage: navbox-latency [options]
-  -t [NUM]          threads (without NUM: one per online CPU; default 1)
-  -p PRIO           SCHED_FIFO priority of the threads (1..99; 0: SCHED_OTHER)
-  -i US             interval of thread 0 in microseconds (default 1000)
-  -d US             interval distance between threads without -h (default 500)
-  -l LOOPS          cycles per thread (default: endless)
-  -D TIME           run time: seconds, or with m/h/d suffix (30, 5m, 1h)
-  -h US             print a latency histogram up to US microseconds after the run
-  -a [CPUSET]       pin thread N to CPU N, or to CPUSET round robin (2, 0,3, 3-5,0)
-  -m                mlockall(MCL_CURRENT|MCL_FUTURE)
-  -q                print only the summary at the end
-  --json FILE       write the results as JSON (cyclictest's layout plus navbox's
-                    DeadlineMonitor figures)
-  --histfile FILE   write the -h histogram to FILE instead of stdout
-  --default-system  do not set /dev/cpu_dma_latency to 0 (cyclictest's option)
-  --strict          fail if SCHED_FIFO, affinity or mlockall is refused
-                    (default: run anyway and say what was refused)
-  --load            generate the thesis load (Paper 3 sec. 3.2: file-system
-                    traversal, whetstone FPU, 819 Hz device polling) in child
-                    processes while measuring
-  --load-fpu N      whetstone processes of the load (default 1)
-  --load-only TIME  generate that load for TIME and exit (to load another tool)
-  --with-filter     also run an LR-INS filter (LrIns<double>, clone slots nearly
-                    full) in its own thread while the threads measure
-  --filter-rate HZ  0 (default): the filter runs flat out, a whole CPU, as
-                    SCHED_OTHER; HZ > 0: in real time, one cycle per 1/HZ s
-                    (navbox-rt: 100), as SCHED_FIFO one below -p
-  --filter-priority P  override the filter thread's priority (0: SCHED_OTHER;
-                    a flat-out SCHED_FIFO thread is throttled by the kernel's
-                    sched_rt_runtime_us and starves its CPU: avoid)
-  --plot PNG --plot-input FILE[:LABEL] [--plot-input ...]
-                    draw the histograms of -h output files (navbox-latency's or
-                    cyclictest's) as a PNG like the thesis' Fig. 6, and exit
-  --help            this text
-
-example (the thesis' invocation): navbox-latency -t 4 -p 75 -h 500 -i 1000 -D 1h --load -m
-)";
+std::string latency_usage() {
+  LatencyOptions o;
+  TextOptions t;
+  CLI::App app(kDescription, "navbox-latency");
+  add_latency_options(app, o, t);
+  return app.help();
 }
 
 }  // namespace navbox::latency

@@ -1,7 +1,8 @@
 // Command line of navbox-latency: the options of rt-tests' cyclictest that it
 // mirrors (-t -p -i -d -l -D -h -a -m -q, --json, --default-system) and its
-// own (--load, --load-only, --with-filter, --plot, --strict). Parsing throws
-// std::invalid_argument with a message that says what to type instead.
+// own (--load, --load-only, --with-filter, --plot, --strict), parsed by
+// CLI11. Parsing throws std::invalid_argument with CLI11's message and what to
+// run for help.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,7 @@ struct LatencyOptions {
 /// Parses argv; throws std::invalid_argument on any bad option.
 LatencyOptions parse_latency_options(int argc, char** argv);
 /// The --help text.
-const char* latency_usage();
+std::string latency_usage();
 /// "30", "30s", "5m", "1h", "1d" -> seconds; throws std::invalid_argument.
 double parse_duration_s(const std::string& text);
 

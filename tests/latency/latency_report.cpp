@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <fstream>
 
 namespace navbox::latency {
@@ -75,21 +76,49 @@ void write_deadline_lines(std::FILE* out, const std::vector<ThreadResult>& threa
 
 namespace {
 
-std::string escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    if (c == '"' || c == '\\') r += '\\';
-    r += c;
+/// `v` rounded to `decimals` places, as cyclictest prints its averages.
+double rounded(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
+}
+
+nlohmann::ordered_json thread_json(const ThreadResult& t) {
+  const CyclicMeasurement& m = *t.measurement;
+  const CyclicSummary s = m.summary();
+  const auto& d = m.monitor().local();
+  nlohmann::ordered_json histogram = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < m.histogram().size(); ++i) {
+    if (m.histogram()[i] != 0) histogram[std::to_string(i)] = m.histogram()[i];
   }
-  return r;
+  const double avg = s.cycles ? static_cast<double>(s.sum_us) / static_cast<double>(s.cycles) : 0.0;
+  return {{"histogram", histogram},
+          {"cycles", s.cycles},
+          {"min", s.cycles ? s.min_us : 0},
+          {"max", s.max_us},
+          {"avg", rounded(avg, 2)},
+          {"cpu", t.cpu},
+          {"priority", t.priority},
+          {"fifo", t.fifo_granted},
+          {"interval_us", m.config().interval_ns / 1000},
+          {"deadline",
+           {{"wakeups", d.wakeups},
+            {"late_wakeups", d.late_wakeups},
+            {"late_threshold_ns", m.config().interval_ns / 10},
+            {"overruns", d.overruns},
+            {"skipped_periods", d.skipped_periods},
+            {"early_wakeups", d.early_wakeups},
+            {"min_ns", d.wakeup_latency.count ? d.wakeup_latency.min_ns : 0},
+            {"mean_ns", d.wakeup_latency.mean_ns()},
+            {"p50_ns", d.wakeup_latency.p50_ns()},
+            {"p99_ns", d.wakeup_latency.p99_ns()},
+            {"max_ns", d.wakeup_latency.max_ns},
+            {"max_lateness_ns", d.max_lateness_ns}}}};
 }
 
 }  // namespace
 
-bool write_json(const std::string& path, const LatencyOptions& options, const std::vector<ThreadResult>& threads,
-                const JsonExtras& extras) {
-  std::ofstream f(path);
-  if (!f) return false;
+nlohmann::ordered_json json_report(const LatencyOptions& options, const std::vector<ThreadResult>& threads,
+                                   const JsonExtras& extras) {
   utsname u{};
   ::uname(&u);
   int realtime = 0;  // as cyclictest: 1 on a PREEMPT_RT kernel
@@ -97,45 +126,31 @@ bool write_json(const std::string& path, const LatencyOptions& options, const st
     if (std::fscanf(rt, "%d", &realtime) != 1) realtime = 0;
     std::fclose(rt);
   }
-  f << "{\n  \"file_version\": 1,\n  \"tool\": \"navbox-latency\",\n";
-  f << "  \"cmdline:\": \"" << escape(options.command_line) << "\",\n";
-  f << "  \"start_time\": \"" << extras.start_time << "\",\n  \"end_time\": \"" << extras.end_time << "\",\n";
-  f << "  \"sysinfo\": {\"sysname\": \"" << u.sysname << "\", \"release\": \"" << u.release << "\", \"version\": \""
-    << u.version << "\", \"machine\": \"" << u.machine << "\", \"realtime\": " << realtime << "},\n";
-  f << "  \"memory_locked\": " << (extras.memory_locked ? "true" : "false") << ",\n";
-  f << "  \"load\": " << (options.load ? "true" : "false") << ",\n";
-  f << "  \"num_threads\": " << threads.size() << ",\n  \"thread\": {\n";
-  for (std::size_t j = 0; j < threads.size(); ++j) {
-    const CyclicMeasurement& m = *threads[j].measurement;
-    const CyclicSummary s = m.summary();
-    const auto& d = m.monitor().local();
-    f << "    \"" << j << "\": {\n      \"histogram\": {";
-    bool first = true;
-    for (std::size_t i = 0; i < m.histogram().size(); ++i) {
-      if (m.histogram()[i] == 0) continue;
-      f << (first ? "\n" : ",\n") << "        \"" << i << "\": " << m.histogram()[i];
-      first = false;
-    }
-    f << (first ? "" : "\n      ") << "},\n";
-    char avg[32];
-    std::snprintf(avg, sizeof avg, "%.2f", s.cycles ? static_cast<double>(s.sum_us) / static_cast<double>(s.cycles) : 0.0);
-    f << "      \"cycles\": " << s.cycles << ",\n      \"min\": " << (s.cycles ? s.min_us : 0) << ",\n      \"max\": "
-      << s.max_us << ",\n      \"avg\": " << avg << ",\n      \"cpu\": " << threads[j].cpu << ",\n";
-    f << "      \"priority\": " << threads[j].priority << ",\n      \"fifo\": "
-      << (threads[j].fifo_granted ? "true" : "false") << ",\n      \"interval_us\": "
-      << m.config().interval_ns / 1000 << ",\n";
-    f << "      \"deadline\": {\"wakeups\": " << d.wakeups << ", \"late_wakeups\": " << d.late_wakeups
-      << ", \"late_threshold_ns\": " << m.config().interval_ns / 10 << ", \"overruns\": " << d.overruns
-      << ", \"skipped_periods\": " << d.skipped_periods << ", \"early_wakeups\": " << d.early_wakeups
-      << ", \"min_ns\": " << (d.wakeup_latency.count ? d.wakeup_latency.min_ns : 0)
-      << ", \"mean_ns\": " << d.wakeup_latency.mean_ns() << ", \"p50_ns\": " << d.wakeup_latency.p50_ns()
-      << ", \"p99_ns\": " << d.wakeup_latency.p99_ns() << ", \"max_ns\": " << d.wakeup_latency.max_ns
-      << ", \"max_lateness_ns\": " << d.max_lateness_ns << "}\n";
-    f << "    }" << (j + 1 < threads.size() ? "," : "") << "\n";
-  }
-  f << "  }";
-  if (!extras.filter_summary_json.empty()) f << ",\n  \"filter\": " << extras.filter_summary_json;
-  f << "\n}\n";
+  nlohmann::ordered_json report = {
+      {"file_version", 1},
+      {"tool", "navbox-latency"},
+      {"cmdline:", options.command_line},  // sic: cyclictest's key
+      {"start_time", extras.start_time},
+      {"end_time", extras.end_time},
+      {"sysinfo",
+       {{"sysname", u.sysname}, {"release", u.release}, {"version", u.version}, {"machine", u.machine},
+        {"realtime", realtime}}},
+      {"memory_locked", extras.memory_locked},
+      {"load", options.load},
+      {"num_threads", threads.size()}};
+  nlohmann::ordered_json thread = nlohmann::ordered_json::object();
+  for (std::size_t j = 0; j < threads.size(); ++j) thread[std::to_string(j)] = thread_json(threads[j]);
+  report["thread"] = thread;
+  if (!extras.filter_summary.is_null()) report["filter"] = extras.filter_summary;
+  return report;
+}
+
+bool write_json(const std::string& path, const LatencyOptions& options, const std::vector<ThreadResult>& threads,
+                const JsonExtras& extras) {
+  std::ofstream f(path);
+  if (!f) return false;
+  f << json_report(options, threads, extras).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+    << '\n';
   return static_cast<bool>(f);
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cyclic_measurement.hpp"
 #include "latency_options.hpp"
 
@@ -35,10 +37,14 @@ struct JsonExtras {
   bool memory_locked = false;
   std::string start_time;
   std::string end_time;
-  std::string filter_summary_json;  ///< "" or a JSON object for --with-filter
+  nlohmann::ordered_json filter_summary;  ///< null, or the --with-filter summary object
 };
 
-/// Writes the JSON result file; false (and errno) when it cannot be written.
+/// The JSON result document (cyclictest's layout plus the DeadlineMonitor figures).
+nlohmann::ordered_json json_report(const LatencyOptions& options, const std::vector<ThreadResult>& threads,
+                                   const JsonExtras& extras);
+
+/// Writes json_report() to `path`; false (and errno) when it cannot be written.
 bool write_json(const std::string& path, const LatencyOptions& options, const std::vector<ThreadResult>& threads,
                 const JsonExtras& extras);
 

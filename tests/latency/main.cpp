@@ -252,13 +252,13 @@ int measure(LatencyOptions o) {
     if (hf != stdout) std::fclose(hf);
   }
   write_deadline_lines(stdout, results);
-  std::string filter_json;
+  nlohmann::ordered_json filter_summary;
   if (filter) {
     std::printf("%s\n", filter->summary_line().c_str());
-    filter_json = filter->summary_json();
+    filter_summary = filter->summary_json();
   }
   if (!o.json_path.empty()) {
-    const JsonExtras extras{lock_report.locked, start_time, end_time, filter_json};
+    const JsonExtras extras{lock_report.locked, start_time, end_time, filter_summary};
     if (!write_json(o.json_path, o, results, extras)) {
       std::fprintf(stderr, "navbox-latency: cannot write --json %s: %s\n", o.json_path.c_str(), std::strerror(errno));
       rc = 1;
@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
   ::signal(SIGINT, on_signal);
   ::signal(SIGTERM, on_signal);
   if (options.help) {
-    std::fputs(latency_usage(), stdout);
+    std::fputs(latency_usage().c_str(), stdout);
     return 0;
   }
   try {
