@@ -168,7 +168,7 @@ void add_latency_options(CLI::App& app, LatencyOptions& o, TextOptions& t) {
       ->needs(histogram);
   app.add_flag("--default-system", o.default_system, "do not set /dev/cpu_dma_latency to 0 (cyclictest's option)");
   app.add_flag("--strict", o.strict,
-               "fail if SCHED_FIFO, affinity or mlockall is refused (default: run anyway and say what was refused)");
+               "fail if SCHED_FIFO, affinity or mlockall is refused (default: run anyway and say what the system refused)");
   app.add_flag("--load", o.load,
                "generate the thesis load (Paper 3 sec. 3.2: file-system traversal, whetstone FPU, 819 Hz device "
                "polling) in child processes while measuring");

@@ -163,7 +163,9 @@ Command add_montecarlo_command(CLI::App& program) {
   line->runs_option =
       app->add_option("--runs", line->runs, "flights per cell (2 with --quick)")->check(CLI::Range(1, 1000));
   app->add_flag("--quick", line->quick, "a small grid (2 x 2 cells)");
-  app->add_option("--threads", line->threads, "flights flown at a time")->check(CLI::Range(1, 256));
+  app->add_option("--threads", line->threads, "flights flown at a time")
+      ->default_str("one per CPU")
+      ->check(CLI::Range(1, 256));
   app->add_option("--duration", line->duration_s, "flight time [s]")
       ->check(number_in(1.0, 300.0, Ends::kOpenBelow));
   app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");

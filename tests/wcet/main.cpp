@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -62,6 +61,17 @@ struct Config {
   std::string exe;
 };
 
+/// --llc-bytes: 0 (detect it) or at least 4096.
+CLI::Validator llc_bytes_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::size_t bytes = 0;
+        if (!CLI::detail::lexical_cast(text, bytes)) return "'" + text + "' is not a byte count";
+        return bytes == 0 || bytes >= 4096 ? std::string() : "must be at least 4096, got " + text;
+      },
+      "0 or >= 4096");
+}
+
 /// The command line's options, bound to `c`.
 void add_options(CLI::App& app, Config& c) {
   app.add_option("--runs", c.runs, "timed runs per step and mode")->check(CLI::Range(1, 1000000));
@@ -91,7 +101,7 @@ void add_options(CLI::App& app, Config& c) {
                  "2 N bytes before each run")
       ->option_text("N")
       ->default_str("")
-      ->check(CLI::Range(std::size_t{4096}, std::numeric_limits<std::size_t>::max()));
+      ->check(llc_bytes_check());
   app.add_option("--instructions-from", c.instructions_from,
                  "take instruction counts from F (written by a --callgrind run)")
       ->option_text("F");
