@@ -10,6 +10,7 @@ check_include_file_cxx(valgrind/callgrind.h NAVBOX_HAVE_CALLGRIND_H)
 
 add_executable(navbox-wcet
   main.cpp
+  wcet_options.cpp
   measurement_env.cpp
   callgrind_probe.cpp
   wcet_report.cpp)
