@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 # The rooms, from the bottom up (README "Layout"; tools/check_layers.py).
 add_subdirectory(hal)

@@ -14,6 +14,11 @@ packages=(
   cyclonedds-dev
   cyclonedds-tools
   rt-tests
+  nlohmann-json3-dev
+  libcli11-dev
+  libtomlplusplus-dev
+  python3
+  binutils
 )
 
 missing=()

@@ -2,8 +2,7 @@
 # (navbox_board, namespace navbox::board; TOML parsed by toml++) and the
 # navbox-board-check tool (command line by CLI11).
 # Start-up code only: nothing here runs in an RT thread.
-find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
+
 
 add_library(navbox_board STATIC
   adis_limits.cpp

@@ -9,7 +9,8 @@ add_library(navbox_sim_scenarios STATIC
   landmark_variant_naive_float.cpp
   landmark_variant_ud_double.cpp
   landmark_variant_ud_float.cpp)
-target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter)
+target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter
+                                                  nlohmann_json::nlohmann_json)
 navbox_target_defaults(navbox_sim_scenarios)
 
 # The missions, flown closed loop in virtual time (navbox-sim fly).
@@ -24,5 +25,5 @@ add_executable(navbox-sim
   command_fly.cpp
   command_landmark.cpp
   command_montecarlo.cpp)
-target_link_libraries(navbox-sim PRIVATE navbox_sim_scenarios navbox_sim_flight Threads::Threads)
+target_link_libraries(navbox-sim PRIVATE navbox_sim_scenarios navbox_sim_flight CLI11::CLI11 Threads::Threads)
 navbox_target_defaults(navbox-sim)

@@ -59,7 +59,7 @@ TEST(NavboxRt, TheRealBuildRefusesTheSimulatedBoardAndTheSimulationBuildARealOne
 std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& lines) {
   const std::string dir = ::testing::TempDir() + "/navbox_rt_" + name + "_" + std::to_string(getpid()) + "/pc-sim";
   std::filesystem::create_directories(dir);
-  std::string board = read_file(NAVBOX_BOARDS "/pc-sim/board.conf");
+  std::string board = read_file(NAVBOX_BOARDS "/pc-sim/board.toml");
   for (const auto& [key, value] : lines) {
     const auto at = board.find("\n" + key + " = ");
     EXPECT_NE(at, std::string::npos) << key;
@@ -68,7 +68,7 @@ std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<
     if (value.empty()) board.erase(at + 1, end - at);
     else board.replace(at + 1, end - at - 1, key + " = " + value);
   }
-  std::ofstream(dir + "/board.conf") << board;
+  std::ofstream(dir + "/board.toml") << board;
   return dir;
 }
 
@@ -180,8 +180,8 @@ TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
 // forward camera), the delta poses still agree with the filter's model.
 TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
-  const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "0.05, -0.04, -0.06"},
-                                                      {"q_body_cam_wxyz", "0, 0.70710678, -0.70710678, 0"}});
+  const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "[0.05, -0.04, -0.06]"},
+                                                      {"q_body_cam_wxyz", "[0, 0.70710678, -0.70710678, 0]"}});
   const nlohmann::json report = fly_8s_with_vo(board, 23);
   ASSERT_TRUE(report.is_object());
   EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 30.0);
@@ -196,8 +196,8 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
 // simulated ADIS16470 (2000 SPS / 2 = 1 kHz, its data-sheet noise, no
 // barometer), the full estimator against the VO process over DDS.
 TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
-  const std::string board = pc_sim_variant("adis16470", {{"model", "adis16470"},
-                                                         {"sample_clock", "internal"},
+  const std::string board = pc_sim_variant("adis16470", {{"model", "\"adis16470\""},
+                                                         {"sample_clock", "\"internal\""},
                                                          {"spi_speed_hz", "1000000"},
                                                          {"baro_sigma_m", ""}});
   const nlohmann::json report = fly_8s_with_vo(board, 41);

@@ -10,7 +10,8 @@ add_library(navbox_latency_core STATIC
   latency_report.cpp
   histogram_plot.cpp)
 target_include_directories(navbox_latency_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(navbox_latency_core PUBLIC navbox_rt_core navbox_hal_linux navbox_plot Threads::Threads)
+target_link_libraries(navbox_latency_core PUBLIC navbox_rt_core navbox_hal_linux navbox_plot nlohmann_json::nlohmann_json
+                                          Threads::Threads PRIVATE CLI11::CLI11)
 navbox_target_defaults(navbox_latency_core)
 
 add_executable(navbox-latency

@@ -13,7 +13,7 @@
 #                              [--navbox PATH] [-- OPTIONS for both tools]
 #   default OPTIONS: -t 1 -p 80 -i 1000 -h 400 -m   (the thesis used -t 4 -p 75 -h 500 -i 1000)
 #   default -D 30, --out ./latency-compare, navbox-latency found next to the
-#   build (build/*/tests/latency) or on PATH.
+#   build (build/*/tools/latency) or on PATH.
 set -euo pipefail
 
 duration=30

@@ -1,7 +1,7 @@
 // --with-filter: an LR-INS filter (estimation::LrIns<double>) running flat
 // out in its own thread while the 1 kHz threads measure their wake-up
 // latency. Its inputs are a tape recorded before the RT phase from the
-// simulated thesis flight (hal/mock/world: IMU at 1 kHz, camera triggers and
+// simulated thesis flight (sim/world: IMU at 1 kHz, camera triggers and
 // keyframe delta poses with a long delay so the clone slots fill up, baro);
 // the thread replays the tape (re-initializing the filter at the end of it)
 // either flat out, without sleeping (rate 0: the filter's full capacity of a
@@ -14,6 +14,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "rt_core/estimation/lr_ins.hpp"
 #include "rt_core/executive/execution_probe.hpp"
@@ -30,7 +32,7 @@ class FilterLoad {
   static void body(void* self);  ///< thread entry (arg: a FilterLoad*)
 
   [[nodiscard]] std::string summary_line() const;  ///< "# filter: ..." after the join
-  [[nodiscard]] std::string summary_json() const;
+  [[nodiscard]] nlohmann::ordered_json summary_json() const;
 
   struct Tick {
     estimation::ImuSample imu;

@@ -7,10 +7,12 @@ check_include_file_cxx(valgrind/callgrind.h NAVBOX_HAVE_CALLGRIND_H)
 
 add_executable(navbox-wcet
   main.cpp
+  wcet_options.cpp
   measurement_env.cpp
   callgrind_probe.cpp
   wcet_report.cpp)
-target_link_libraries(navbox-wcet PRIVATE navbox_rt_core navbox_sim_world navbox_alloc_counter)
+target_link_libraries(navbox-wcet PRIVATE navbox_rt_core navbox_sim_world navbox_alloc_counter CLI11::CLI11
+                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(navbox-wcet PRIVATE NAVBOX_WCET_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 if(NAVBOX_HAVE_CALLGRIND_H)
   target_compile_definitions(navbox-wcet PRIVATE NAVBOX_WCET_HAVE_CALLGRIND=1)

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenarios/cli_args.hpp"
 #include "rt_core/executive/allocation_counter.hpp"
 #include "tools/wcet/callgrind_probe.hpp"
 #include "tools/wcet/measurement_env.hpp"
+#include "tools/wcet/wcet_options.hpp"
 #include "tools/wcet/wcet_report.hpp"
 #include "tools/wcet/wcet_steps.hpp"
 
@@ -30,109 +30,8 @@
 
 namespace {
 
+using navbox::wcet::Config;
 using navbox::wcet::Step;
-
-constexpr const char* kHelp =
-    R"(navbox-wcet: worst-case execution time report of the LR-INS RT steps
-
-Drives every RT step of the filter (strapdown, prediction, clone, marginalization,
-delta-pose update, PRF augmentation, reference switch, and the thesis' worst cycle)
-through its worst case at full capacity (99 states), many times, warm and with the
-caches flushed, and prints a Markdown table: min / median / p99 / max in us,
-instruction counts, a Cortex-A8 (OMAP3730 @ 1 GHz) estimate and the worst cycle
-against the 1 ms period. Build in Release for meaningful numbers.
-
-Usage: navbox-wcet [options]
-  --runs N               timed runs per step and mode (default 100)
-  --double | --float     scalar of the filter (default --double)
-  --warm | --cold        only warm runs / only runs after a cache flush (default both)
-  --imu-per-cycle K      IMU samples per filter cycle (default 10: filter at 100 Hz)
-  --json FILE            write the report as JSON
-  --markdown FILE        write the Markdown table to FILE (it is printed to stdout anyway)
-  --cpu C                pin to CPU C (default: the last CPU this process may use)
-  --no-fifo              do not try SCHED_FIFO for the timed sections
-  --fifo-priority P      SCHED_FIFO priority (default 80)
-  --cold-split           also time each step after a flush and one untimed run on a
-                         copy of its state (code warm, its state cold): splits the
-                         cold penalty into code and data (a diagnostic table)
-  --llc-bytes N          last-level cache size to flush (default: from sysfs/sysconf);
-                         cold runs write a buffer of 2 N bytes before each run
-  --instructions-from F  take instruction counts from F (written by a --callgrind run)
-  --callgrind            count instructions under callgrind (no timing); run as
-                         valgrind --tool=callgrind --instr-atstart=no --collect-atstart=no \
-                           --toggle-collect=navbox_wcet_measured --callgrind-out-file=OUT \
-                           navbox-wcet --callgrind --callgrind-out OUT --counts-out F
-  --callgrind-out OUT    the --callgrind-out-file given to valgrind (default navbox-wcet.callgrind)
-  --counts-out F         where --callgrind writes the counts (default OUT.counts)
-  --help                 this text
-Progress goes to stderr. Exit status 0 when every step did what it claims
-(clone taken, update applied, ...) and allocated nothing, 1 otherwise, 2 on usage errors.
-)";
-
-struct Config {
-  int runs = 100;
-  bool is_float = false;
-  bool warm = true, cold = true;
-  bool cold_split = false;
-  int imu_per_cycle = 10;
-  std::string json_path, markdown_path;
-  int cpu = -1;
-  bool fifo = true;
-  int fifo_priority = 80;
-  std::size_t llc_bytes = 0;
-  std::string instructions_from;
-  bool callgrind = false;
-  std::string callgrind_out = "navbox-wcet.callgrind";
-  std::string counts_out;
-  std::string exe;
-};
-
-Config parse(int argc, char** argv) {
-  const navbox::sim::CliArgs a(argc, argv, 1,
-                               {"runs", "imu-per-cycle", "json", "markdown", "cpu", "fifo-priority",
-                                "llc-bytes", "instructions-from", "callgrind-out", "counts-out"},
-                               {"help", "float", "double", "warm", "cold", "no-fifo", "callgrind", "cold-split"});
-  Config c;
-  c.exe = argv[0];
-  if (a.has("help")) {
-    std::fputs(kHelp, stdout);
-    std::exit(0);
-  }
-  if (a.has("float") && a.has("double"))
-    throw std::invalid_argument("give --float or --double, not both");
-  if (a.has("warm") && a.has("cold"))
-    throw std::invalid_argument("give --warm or --cold, or neither for both");
-  c.is_float = a.has("float");
-  if (a.has("warm")) c.cold = false;
-  if (a.has("cold")) c.warm = false;
-  c.cold_split = a.has("cold-split");
-  if (c.cold_split && !c.cold) throw std::invalid_argument("--cold-split needs the cold runs: leave out --warm");
-  const double runs = a.number("runs", c.runs);
-  if (!(runs >= 1 && runs <= 1e6))
-    throw std::invalid_argument("--runs must be between 1 and 1000000");
-  c.runs = int(runs);
-  const double k = a.number("imu-per-cycle", c.imu_per_cycle);
-  if (!(k >= 1 && k <= 100))
-    throw std::invalid_argument("--imu-per-cycle must be between 1 and 100");
-  c.imu_per_cycle = int(k);
-  c.json_path = a.text("json");
-  c.markdown_path = a.text("markdown");
-  c.cpu = int(a.number("cpu", -1));
-  c.fifo = !a.has("no-fifo");
-  const double prio = a.number("fifo-priority", c.fifo_priority);
-  if (!(prio >= 1 && prio <= 99))
-    throw std::invalid_argument("--fifo-priority must be between 1 and 99");
-  c.fifo_priority = int(prio);
-  const double llc = a.number("llc-bytes", 0);
-  if (llc < 0 || (llc > 0 && llc < 4096))
-    throw std::invalid_argument("--llc-bytes must be at least 4096");
-  c.llc_bytes = std::size_t(llc);
-  c.instructions_from = a.text("instructions-from");
-  c.callgrind = a.has("callgrind");
-  c.callgrind_out = a.text("callgrind-out", c.callgrind_out);
-  c.counts_out = a.text("counts-out", c.callgrind_out + ".counts");
-  return c;
-}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
@@ -370,12 +269,7 @@ int run(const Config& c) {
 
 int main(int argc, char** argv) {
   Config c;
-  try {
-    c = parse(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "navbox-wcet: %s\n", e.what());
-    return 2;
-  }
+  if (const int status = navbox::wcet::parse_command_line(argc, argv, c); status >= 0) return status;
   try {
     return c.is_float ? run<float>(c) : run<double>(c);
   } catch (const std::exception& e) {

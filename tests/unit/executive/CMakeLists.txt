@@ -1,5 +1,5 @@
 # navbox-test-executive: the RT executive's primitives (rt_core/executive)
-# and the testable parts of navbox-latency (tests/latency).
+# and the testable parts of navbox-latency (tools/latency).
 add_executable(navbox-test-executive test_concurrency.cpp test_statistics.cpp test_schedule.cpp)
 target_link_libraries(navbox-test-executive PRIVATE navbox_rt_core navbox_hal navbox_alloc_counter
                                                     GTest::gtest_main Threads::Threads)

@@ -1,4 +1,4 @@
-# Unit tests of the simulated vehicle (navbox::sim, hal/mock/vehicle).
+# Unit tests of the simulated vehicle (navbox::sim, sim/vehicle).
 # --wrap=malloc/calloc/realloc: test_no_allocation.cpp counts every malloc of
 # the statically linked code (Eigen's aligned_malloc included); the wrappers
 # pass through.

@@ -1,4 +1,4 @@
-# Unit tests of the simulated world (navbox::sim, hal/mock/world).
+# Unit tests of the simulated world (navbox::sim, sim/world).
 add_executable(test_world
   test_zoh_propagation.cpp
   test_thesis_flight.cpp
