@@ -11,6 +11,7 @@ endif()
 
 option(NAVBOX_WERROR "Treat warnings as errors" OFF)
 option(NAVBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NAVBOX_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(NAVBOX_BUILD_TESTS "Build tests, simulations and benchmarks" ON)
 # Instruction set of the machine the build runs on, e.g. x86-64-v3 (AVX2, FMA)
 # for timing reports on this PC. Empty (the default): the compiler's portable

@@ -1,10 +1,31 @@
 # Tests only: unit tests on the mock ports, scenario runs in virtual time,
 # multi-process DDS tests, navbox-rt as a whole, the tools' own tests,
-# benchmarks, and the layer check.
+# benchmarks, and the layer check. Each folder's tests carry a ctest label
+# (ctest -L LABEL); the sanitizer runs of CI pick theirs by label.
 include(GoogleTest)
-foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/executive unit/hal_linux unit/board
-            unit/drivers plot bench sim integration rt latency wcet layers)
+
+# navbox_test_room(<folder> <label>...): the folder's tests, labelled.
+function(navbox_test_room dir)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
+    set_property(DIRECTORY ${dir} PROPERTY LABELS ${ARGN})
   endif()
-endforeach()
+endfunction()
+
+navbox_test_room(unit unit)
+navbox_test_room(unit/world unit)
+navbox_test_room(unit/estimation unit)
+navbox_test_room(unit/control unit)
+navbox_test_room(unit/vehicle unit)
+navbox_test_room(unit/executive unit executive)
+navbox_test_room(unit/hal_linux unit)
+navbox_test_room(unit/board unit)
+navbox_test_room(unit/drivers unit)
+navbox_test_room(plot tools)
+navbox_test_room(bench bench)
+navbox_test_room(sim scenario)
+navbox_test_room(integration integration)
+navbox_test_room(rt rt)
+navbox_test_room(latency tools)
+navbox_test_room(wcet tools)
+navbox_test_room(layers layers)

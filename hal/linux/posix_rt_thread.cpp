@@ -14,6 +14,20 @@ namespace navbox::hal::linux_port {
 
 namespace {
 
+/// The least stack a thread gets. ThreadSanitizer needs about 0.9 MB of a
+/// thread's stack for itself, more than the boards' 128-256 kB.
+std::size_t min_stack_bytes() {
+#if defined(__SANITIZE_THREAD__)
+  return std::max<std::size_t>(std::size_t{1} << 20, PTHREAD_STACK_MIN);
+#else
+  return PTHREAD_STACK_MIN;
+#endif
+}
+
+}  // namespace
+
+namespace {
+
 constexpr int kMaxFifoPriority = 99;
 
 std::size_t page_bytes() {
@@ -115,7 +129,7 @@ Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, vo
 
   // Stack: a guard page below, then the stack, mapped here and prefaulted.
   const std::size_t page = page_bytes();
-  std::size_t stack = std::max<std::size_t>(attrs.stack_bytes, PTHREAD_STACK_MIN);
+  std::size_t stack = std::max<std::size_t>(attrs.stack_bytes, min_stack_bytes());
   stack = (stack + page - 1) / page * page;
   mapping_bytes_ = stack + page;
   mapping_ = ::mmap(nullptr, mapping_bytes_, PROT_READ | PROT_WRITE,

@@ -74,12 +74,6 @@ inline std::int64_t monotonic_ns() {
   return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-/// A domain id of the test range 100..219, different per test (k) and,
-/// with high probability, per concurrently running test process.
-inline std::uint32_t test_domain(std::uint32_t k) {
-  return 100u + (std::uint32_t(getpid()) * 7u + k * 31u) % 120u;
-}
-
 /// The loopback config with a discovery tag unique to this test process:
 /// participants of other test processes never discover ours, even on the
 /// same domain id.

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "tests/common/dds_domain_lease.hpp"
 #include "tests/integration/link_test_fixture.hpp"
 
 namespace navbox::link {
@@ -18,7 +19,8 @@ using test::LinkUnderTest;
 using test::RawCompanionWriter;
 
 TEST(DdsLinkInProcess, HostileSamplesAreRejectedAndCountedNothingReachesTheRing) {
-  const std::uint32_t domain = test::test_domain(1);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkUnderTest rt;
   ASSERT_TRUE(rt.open(domain).ok()) << rt.link->error_detail();
   RawCompanionWriter companion;
@@ -73,7 +75,8 @@ TEST(DdsLinkInProcess, HostileSamplesAreRejectedAndCountedNothingReachesTheRing)
 }
 
 TEST(DdsLinkInProcess, FloodBeyondTheInRingIsCountedAsDrops) {
-  const std::uint32_t domain = test::test_domain(2);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkUnderTest rt;
   ASSERT_TRUE(rt.open(domain).ok()) << rt.link->error_detail();
   RawCompanionWriter companion;
@@ -106,7 +109,8 @@ TEST(DdsLinkInProcess, FloodBeyondTheInRingIsCountedAsDrops) {
 }
 
 TEST(DdsLinkInProcess, OutRingsArePublishedAndStateIsLatestOnly) {
-  const std::uint32_t domain = test::test_domain(3);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkUnderTest rt;
   ASSERT_TRUE(rt.open(domain).ok()) << rt.link->error_detail();
   DdsParticipant sub;
@@ -167,7 +171,8 @@ TEST(DdsLinkInProcess, OutRingsArePublishedAndStateIsLatestOnly) {
 }
 
 TEST(DdsLinkInProcess, DeadlineMissesAndIncompatibleWritersAreCounted) {
-  const std::uint32_t domain = test::test_domain(6);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkQosOptions qos;
   qos.delta_pose_deadline_ns = 30'000'000;  // short, to keep the test fast
   LinkUnderTest rt;

@@ -17,6 +17,7 @@
 
 #include "sim/world/camera_geometry.hpp"
 #include "rt_core/math/rotation.hpp"
+#include "tests/common/dds_domain_lease.hpp"
 #include "tests/integration/link_test_fixture.hpp"
 
 extern char** environ;
@@ -90,7 +91,8 @@ bool wait_for_child(LinkUnderTest& rt) {
 }
 
 TEST(DdsLinkWithVoProcess, DeltaPosesFromTheChildMatchTheTruthToTheStatedNoise) {
-  const std::uint32_t domain = test::test_domain(4);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkUnderTest rt;
   ASSERT_TRUE(rt.open(domain).ok()) << rt.link->error_detail();
   VoChild child;
@@ -188,7 +190,8 @@ TEST(DdsLinkWithVoProcess, DeltaPosesFromTheChildMatchTheTruthToTheStatedNoise) 
 }
 
 TEST(DdsLinkWithVoProcess, KillNineOfTheChildIsSeenAsLostLivelinessWithinASecond) {
-  const std::uint32_t domain = test::test_domain(5);
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   LinkUnderTest rt;
   ASSERT_TRUE(rt.open(domain).ok()) << rt.link->error_detail();
   VoChild child;

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "tests/common/dds_domain_lease.hpp"
 #include "tests/rt/process_helpers.hpp"
 
 namespace {
@@ -72,10 +73,11 @@ std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<
   return dir;
 }
 
-/// navbox-rt on `board` for 8 s beside navbox-vo (domain 100 + (pid + offset) % 100);
+/// navbox-rt-sim on `board` for 8 s beside navbox-vo (a domain of its own);
 /// its JSON report, null if it did not exit cleanly.
-nlohmann::json fly_8s_with_vo(const std::string& board, int domain_offset) {
-  const std::string domain = std::to_string(100 + (getpid() + domain_offset) % 100);
+nlohmann::json fly_8s_with_vo(const std::string& board) {
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string json = board + "/report.json";
   const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", board, "--duration", "8",
                                                         "--domain", domain, "--loopback", "--quiet", "--best-effort",
@@ -101,7 +103,8 @@ TEST(NavboxRt, SaysPlainlyWhenRealTimeIsRefusedAndRunsBestEffortOnlyWhenAsked) {
   if (!unprivileged_can_execute(NAVBOX_RT_SIM)) {
     GTEST_SKIP() << "user nobody cannot reach " << NAVBOX_RT_SIM << " (a private folder above it)";
   }
-  const std::string domain = std::to_string(100 + (getpid() + 37) % 100);
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string err = ::testing::TempDir() + "/navbox_rt_refused.txt";
   const pid_t strict = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration", "1", "--domain",
                               domain, "--loopback", "--quiet"}, err, true);
@@ -119,7 +122,8 @@ TEST(NavboxRt, SaysPlainlyWhenRealTimeIsRefusedAndRunsBestEffortOnlyWhenAsked) {
 TEST(NavboxRt, StopsCleanlyOnSigintAndSigterm) {
   for (const int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE(sig);
-    const std::string domain = std::to_string(100 + (getpid() + 61 + sig) % 100);
+    const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
     const std::string json = ::testing::TempDir() + "/navbox_rt_signal.json";
     std::remove(json.c_str());
     const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--domain", domain, "--loopback",
@@ -135,7 +139,8 @@ TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
   // The thesis flip (12 s) rolls at up to 900 deg/s; the ADIS16407 measures
   // +-300 deg/s: the driver rejects the overrange samples and the watchdog
   // reports the IMU silent, then back.
-  const std::string domain = std::to_string(100 + (getpid() + 71) % 100);
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string err = ::testing::TempDir() + "/navbox_rt_flip.txt";
   const std::string json = ::testing::TempDir() + "/navbox_rt_flip.json";
   const pid_t rt = spawn({NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--from", "11.5", "--duration", "2.5",
@@ -152,7 +157,8 @@ TEST(NavboxRt, TheFlipSaturatesTheImuAndTheWatchdogTellsTheStateMachine) {
 }
 
 TEST(NavboxRt, PcSimTenSecondsWithTheSimulatedVoOverDds) {
-  const std::string domain = std::to_string(100 + getpid() % 100);
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string json = ::testing::TempDir() + "/navbox_rt_" + domain + ".json";
   const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--duration",
                                                         "11", "--domain", domain, "--loopback", "--quiet",
@@ -182,7 +188,7 @@ TEST(NavboxRt, PcSimFliesWithTheBoardsCameraMounting) {
   // camera x = body -y, y = body -x, z = body -z: 180 degrees about (1, -1, 0) / sqrt(2)
   const std::string board = pc_sim_variant("camera", {{"p_body_cam_m", "[0.05, -0.04, -0.06]"},
                                                       {"q_body_cam_wxyz", "[0, 0.70710678, -0.70710678, 0]"}});
-  const nlohmann::json report = fly_8s_with_vo(board, 23);
+  const nlohmann::json report = fly_8s_with_vo(board);
   ASSERT_TRUE(report.is_object());
   EXPECT_GT(report.at("filter").at("delta_pose_updates").get<double>(), 30.0);
   EXPECT_EQ(report.at("link").at("rejected").get<double>(), 0.0);
@@ -200,7 +206,7 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
                                                          {"sample_clock", "\"internal\""},
                                                          {"spi_speed_hz", "1000000"},
                                                          {"baro_sigma_m", ""}});
-  const nlohmann::json report = fly_8s_with_vo(board, 41);
+  const nlohmann::json report = fly_8s_with_vo(board);
   ASSERT_TRUE(report.is_object());
   expect_no_rt_allocations(report);
   const nlohmann::json& imu = report.at("imu");
@@ -224,7 +230,8 @@ TEST(NavboxRt, PcSimFliesOnTheAdis16470) {
 }
 
 TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
-  const std::string domain = std::to_string(100 + (getpid() + 7) % 100);
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string json = ::testing::TempDir() + "/navbox_rt_hop_" + domain + ".json";
   const RunWithVo run = run_with_vo(NAVBOX_VO, domain, {NAVBOX_RT_SIM, "--board", NAVBOX_BOARDS "/pc-sim", "--mission",
                                                         "hop", "--domain", domain, "--loopback", "--quiet",
@@ -245,7 +252,8 @@ TEST(NavboxRt, PcSimFliesTheHopMissionClosedLoopOnItsOwnEstimate) {
 }
 
 TEST(NavboxRt, KillingTheVoProcessInFlightEndsInAnEmergencyLanding) {
-  const std::string domain = std::to_string(100 + (getpid() + 13) % 100);
+  const navbox::test::DdsDomainLease lease;
+  const std::string domain = lease.str();
   const std::string json = ::testing::TempDir() + "/navbox_rt_kill_" + domain + ".json";
   const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", domain, "--loopback", "--f", "14.6"});
   ASSERT_GT(vo, 0);

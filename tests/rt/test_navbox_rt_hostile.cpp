@@ -19,6 +19,7 @@
 #include "messages/msg_conversions.hpp"
 #include "messages/topics.hpp"
 #include "tests/integration/link_test_samples.hpp"
+#include "tests/common/dds_domain_lease.hpp"
 #include "tests/rt/process_helpers.hpp"
 
 namespace {
@@ -40,7 +41,8 @@ std::vector<DeltaPoseMsg> hostile_samples(std::uint64_t k) {
 }
 
 TEST(NavboxRtHostile, MalformedAndUnknownDeltaPosesAreCountedAndTheRtThreadsGoOn) {
-  const std::uint32_t domain = 100 + (getpid() + 83) % 100;
+  const navbox::test::DdsDomainLease lease;
+  const std::uint32_t domain = lease.id();
   const std::string d = std::to_string(domain);
   const std::string json = ::testing::TempDir() + "/navbox_rt_hostile_" + d + ".json";
   const pid_t vo = spawn({NAVBOX_VO, "--source", "sim", "--domain", d, "--loopback", "--f", "14.6"});
