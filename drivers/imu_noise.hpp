@@ -9,7 +9,16 @@
 // so the per-sample white-noise std is density · sqrt(rate).
 #pragma once
 
+#include <numbers>
+
 namespace navbox::drivers {
+
+/// The units data sheets give noise in.
+namespace datasheet_units {
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
+inline constexpr double kStandardGravity_mps2 = 9.80665;  ///< data-sheet "g"
+inline constexpr double kSqrtSecondsPerHour = 60.0;       ///< √3600 s
+}  // namespace datasheet_units
 
 struct ImuNoise {
   double gyro_noise_density_radps_per_rthz = 0.0;  ///< rad/s/√Hz (= rad/√s)

@@ -1,5 +1,5 @@
 // navbox-vo: the companion's visual odometry daemon. --source sim runs the
-// simulated keyframe VO against navbox-rt on pc-sim (sim_vo_daemon.hpp).
+// simulated keyframe VO against navbox-rt-sim on pc-sim (sim_vo_daemon.hpp).
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   if (options.source == navbox::vo::VoSource::kCamera) {
     std::fprintf(stderr,
                  "navbox-vo: --source camera needs the stereo camera daemon, which this build does not "
-                 "contain; use --source sim with navbox-rt on pc-sim\n");
+                 "contain; use --source sim with navbox-rt-sim on pc-sim\n");
     return 2;
   }
 

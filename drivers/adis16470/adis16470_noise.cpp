@@ -1,16 +1,10 @@
 #include "drivers/adis16470/adis16470_noise.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace navbox::drivers {
-namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kStandardGravity_mps2 = 9.80665;  // datasheet "g"
-constexpr double kSqrtSecondsPerHour = 60.0;       // √3600 s
-
-}  // namespace
+using namespace datasheet_units;
 
 ImuNoise adis16470_noise() {
   // ADIS16470 data sheet (Analog Devices, Rev. C), typical values:
@@ -18,7 +12,7 @@ ImuNoise adis16470_noise() {
   //   gyro  in-run bias stability    8 °/h
   //   accel velocity random walk     0.037 m/s/√h
   //   accel in-run bias stability    13 µg
-  // Converted as for the ADIS16407 (drivers/adis164xx/adis16407_noise.cpp) (the random-walk figures as white
+  // Converted as for the ADIS16407 (drivers/adis164xx/adis16407_noise.cpp: the random-walk figures as white
   // noise, the bias stability reached over ~100 s as the bias random walk):
   //   ARW 0.34 °/√h    → 0.34 · (π/180) / 60 = 9.890e-5 rad/s/√Hz
   //   VRW 0.037 m/s/√h → 0.037 / 60          = 6.167e-4 m/s²/√Hz

@@ -1,16 +1,10 @@
 #include "drivers/adis164xx/adis16407_noise.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace navbox::drivers {
-namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kStandardGravity_mps2 = 9.80665;  // datasheet "g"
-constexpr double kSqrtSecondsPerHour = 60.0;       // √3600 s
-
-}  // namespace
+using namespace datasheet_units;
 
 ImuNoise adis16407_noise() {
   // ADIS16407 data sheet (Analog Devices, Rev. A, 2011), typical values:

@@ -1,4 +1,4 @@
-// The missions of `navbox-sim fly` (the flight-control issue): what the
+// The missions of `navbox-sim fly` and `navbox-rt-sim --mission`: what the
 // mission daemon would send to the low-level system (commands and paths, in
 // order, each after the state the previous one leads to), and what the world
 // does to the vehicle meanwhile (wind, a step disturbance, failures, a

@@ -1,4 +1,4 @@
-// navbox-rt --mission on pc-sim: the main thread plays the mission daemon. It
+// navbox-rt-sim --mission on pc-sim: the main thread plays the mission daemon. It
 // runs the mission's script through the control thread's command ring
 // (MissionPilot), logs the state machine's transitions, and keeps the
 // figures of the flight (tracking error while flying, the states visited)

@@ -1,5 +1,5 @@
 // Where the pc-sim board's truth comes from: either the thesis' 300 s flight
-// replayed (the estimation issue's trajectory; the autopilot's commands do
+// replayed (the thesis' trajectory; the autopilot's commands do
 // not move it), or — with a mission — the simulated quadrotor of
 // sim/vehicle flown closed loop by the autopilot's applied command, i.e.
 // by navbox-rt's own control thread through the real autopilot-link driver

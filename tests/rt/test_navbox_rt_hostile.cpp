@@ -1,4 +1,4 @@
-// navbox-rt on pc-sim while a hostile companion writes malformed delta poses
+// navbox-rt-sim on pc-sim while a hostile companion writes malformed delta poses
 // on its DDS topic next to the real navbox-vo: NaN, keyframe_count 99,
 // seq_end < seq_start, a covariance that is not positive definite, a zero
 // quaternion, an unknown trigger line, and well-formed ones naming trigger

@@ -1,4 +1,4 @@
-// The flight-control issue's figures (§4), flown closed loop in virtual time
+// The flight-control figures of the README, flown closed loop in virtual time
 // on the LR-INS estimate: tracking on the square and through the window
 // (20 seeds), the step disturbance with and without the observer, the
 // failsafes, a reference switch in flight, and no allocation in the control

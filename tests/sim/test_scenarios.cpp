@@ -1,4 +1,4 @@
-// The figures, in versions short enough for CI: the thesis flight at
+// The README's estimation figures, in versions short enough for CI: the thesis flight at
 // f = 9.5 Hz, d = 100 ms (full 300 s), a landmark flight with reference
 // switching and the float/double precision comparison. The long runs
 // (Monte Carlo, 24 h) are navbox-sim commands.
@@ -86,7 +86,7 @@ TEST(LegPeaks, SpreadAndTwoSampleKolmogorovSmirnov) {
   EXPECT_LT(ks_two_sample(a, shifted).p, 1e-6);
 }
 
-/// The band for the mean NEES per dof of every block: [0.5, 1.5].
+/// The band for the mean NEES per dof of every block: [0.5, 1.5].
 void expect_nees_in_band(const LandmarkResult& r) {
   for (double nees : {r.stats.position.nees_mean(), r.stats.velocity.nees_mean(),
                       r.stats.attitude.nees_mean()}) {

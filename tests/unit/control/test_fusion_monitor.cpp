@@ -174,7 +174,7 @@ TEST(FusionMonitorLatency, FusionSilenceWithin250ms) {
   });
   expect_detected(d, FusionFailure::kFusionSilent, frozen, 0.2 + kControlPeriod_s);
   EXPECT_GT(d.t_s - frozen, 0.2);
-  EXPECT_LE(d.t_s - frozen, 0.5);  // the bound for the emergency landing
+  EXPECT_LE(d.t_s - frozen, 0.5);  // the bound for the emergency landing
 }
 
 TEST(FusionMonitorLatency, ImuSilenceWithin150ms) {
