@@ -1,6 +1,7 @@
 # Board files: the reader and validator of boards/<name>/board.toml
-# (navbox_board, namespace navbox::board; TOML parsed by toml++) and the
-# navbox-board-check tool (command line by CLI11).
+# (navbox_board, namespace navbox::board; TOML parsed by toml++). The
+# navbox-board-check tool is in tools/board_check (it also reads the vehicle
+# file a board names, rt_core/control/vehicle_file.*).
 # Start-up code only: nothing here runs in an RT thread.
 
 
@@ -21,7 +22,3 @@ add_library(navbox_board STATIC
   toml_node.cpp)
 target_link_libraries(navbox_board PUBLIC navbox_hal PRIVATE tomlplusplus::tomlplusplus)
 navbox_target_defaults(navbox_board)
-
-add_executable(navbox-board-check navbox_board_check.cpp)
-target_link_libraries(navbox-board-check PRIVATE navbox_board CLI11::CLI11)
-navbox_target_defaults(navbox-board-check)

@@ -126,6 +126,12 @@ struct BoardConfig {
   int cpu_count = 0;
   std::vector<int> isolated_cpus;  ///< CPUs the kernel keeps free for the RT threads (isolcpus=)
   HalPort hal_port = HalPort::kMock;
+  /// The vehicle file the board flies, as written ('vehicle' of [board], relative to the
+  /// board folder); empty on a companion board.
+  std::string vehicle;
+  /// The vehicle file resolved against the board folder; checked to exist, read by
+  /// control::load_vehicle() (rt_core/control/vehicle_file.hpp).
+  std::filesystem::path vehicle_file;
 
   std::optional<ImuConfig> imu;
   std::optional<TriggerConfig> trigger;

@@ -36,16 +36,22 @@ std::string syntax_message(const toml::parse_error& error) {
 }  // namespace
 
 std::optional<toml::table> parse_board_file(const std::filesystem::path& file, ErrorSink& errors) {
+  return parse_toml_file(file, errors, missing_file_message(file), "a board file");
+}
+
+std::optional<toml::table> parse_toml_file(const std::filesystem::path& file, ErrorSink& errors,
+                                           std::string_view missing_message,
+                                           std::string_view what) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
     errors.add(0, std::filesystem::exists(file, ec) ? "is not a regular file"
-                                                    : missing_file_message(file));
+                                                    : std::string(missing_message));
     return std::nullopt;
   }
   const auto size = std::filesystem::file_size(file, ec);
   if (ec || size > kMaxBoardFileBytes) {
     errors.add(0, ec ? "cannot read its size: " + ec.message()
-                     : "is " + std::to_string(size) + " bytes, more than a board file can be (" +
+                     : "is " + std::to_string(size) + " bytes, more than " + std::string(what) + " can be (" +
                            std::to_string(kMaxBoardFileBytes) + "): is it the right file?");
     return std::nullopt;
   }

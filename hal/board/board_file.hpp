@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "hal/board/board_error.hpp"
 
@@ -19,6 +20,14 @@ inline constexpr std::string_view kBoardFileName = "board.toml";
 
 /// Largest board file accepted: a board file is a page of text.
 inline constexpr std::size_t kMaxBoardFileBytes = 256 * 1024;
+
+/// Reads and parses a TOML file of the board-file family (a board, a vehicle)
+/// with the same checks and messages: missing_message when it does not exist,
+/// what ("a vehicle file") in the size message; nullopt on any error.
+[[nodiscard]] std::optional<toml::table> parse_toml_file(const std::filesystem::path& file,
+                                                         ErrorSink& errors,
+                                                         std::string_view missing_message,
+                                                         std::string_view what);
 
 /// Reads and parses file (errors go to errors, whose file it is); nullopt on any error.
 [[nodiscard]] std::optional<toml::table> parse_board_file(const std::filesystem::path& file,

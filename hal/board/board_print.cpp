@@ -21,6 +21,7 @@ std::string describe(const BoardConfig& c) {
     for (const int i : c.isolated_cpus) o << ' ' << i;
     o << '\n';
   }
+  if (!c.vehicle.empty()) o << "  vehicle: " << c.vehicle_file.string() << "\n";
   if (c.imu) {
     const ImuConfig& i = *c.imu;
     o << "  imu: " << i.driver << " " << to_string(i.model) << " on " << i.spi_device << " (mode "

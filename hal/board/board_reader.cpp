@@ -89,6 +89,19 @@ class Reader {
     }
     store(c_.hal_port, r.word<HalPort>("hal_port", Need::kRequired, kPorts), parsed_, r,
           "hal_port");
+    // The vehicle an RT board flies; a companion flies none.
+    const bool role_known = parsed_.ok("board", "role");
+    if (role_known && c_.role == Role::kCompanion) {
+      r.known("vehicle");
+      if (r.has("vehicle")) {
+        errors_.add(r.where("vehicle"),
+                    "'vehicle' in [board] is not used on a companion board (role = companion): "
+                    "remove it or set role = rt");
+      }
+      return;
+    }
+    store(c_.vehicle, r.text("vehicle", role_known ? Need::kRequired : Need::kOptional), parsed_,
+          r, "vehicle");
   }
 
   void imu(SectionReader& r) {
@@ -341,6 +354,28 @@ void check_sections_for_role(const toml::table& root, const BoardConfig& config,
   }
 }
 
+/// Resolves [board] vehicle against the board folder; it must name an existing file.
+void check_vehicle_file(const std::filesystem::path& folder, BoardConfig& config,
+                        ErrorSink& errors) {
+  const SourcePosition at = config.source.position("board", "vehicle");
+  if (config.vehicle.empty() || std::filesystem::path(config.vehicle).is_absolute()) {
+    errors.add(at, "'vehicle = \"" + config.vehicle +
+                       "\"' in [board]: name the vehicle file relative to the board folder "
+                       "(\"../vehicles/<name>.toml\")");
+    return;
+  }
+  config.vehicle_file = (folder / config.vehicle).lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::exists(config.vehicle_file, ec)) {
+    errors.add(at, "vehicle file '" + config.vehicle + "' (" + config.vehicle_file.string() +
+                       ") does not exist: the path is relative to the board folder; the "
+                       "shipped vehicles are in boards/vehicles/ (boards/README.md)");
+  } else if (!std::filesystem::is_regular_file(config.vehicle_file, ec)) {
+    errors.add(at, "vehicle file '" + config.vehicle + "' (" + config.vehicle_file.string() +
+                       ") is not a regular file");
+  }
+}
+
 }  // namespace
 
 std::variant<BoardConfig, std::vector<BoardError>> load_board(const std::filesystem::path& dir) {
@@ -371,6 +406,7 @@ std::variant<BoardConfig, std::vector<BoardError>> load_board(const std::filesys
   if (parsed.ok("board", "toolchain") && config.toolchain != "host") {
     config.toolchain_file = (project_root / config.toolchain).lexically_normal();
   }
+  if (parsed.ok("board", "vehicle")) check_vehicle_file(folder, config, errors);
   check_board_rules(config, parsed, project_root, errors);
 
   if (!errors.empty()) {

@@ -48,6 +48,15 @@ std::string range_text(std::int64_t min, std::int64_t max) {
   return std::to_string(min) + ".." + std::to_string(max);
 }
 
+std::string range_text(const Range& r) {
+  return std::string(r.min_open ? "(" : "[") + number_text(r.min) + ", " + number_text(r.max) +
+         (r.max_open ? ")" : "]");
+}
+
+bool inside(double v, const Range& r) {
+  return (r.min_open ? v > r.min : v >= r.min) && (r.max_open ? v < r.max : v <= r.max);
+}
+
 }  // namespace
 
 std::string_view unit_of_key(std::string_view key) {
@@ -57,7 +66,10 @@ std::string_view unit_of_key(std::string_view key) {
   static constexpr Suffix kSuffixes[] = {
       {"_hz", "Hz"},          {"_bps", "bit/s"}, {"_us", "microseconds"},
       {"_ns", "nanoseconds"}, {"_s", "seconds"}, {"_bytes", "bytes"},
-      {"_mps2", "m/s^2"},     {"_mps", "m/s"},   {"_m", "metres"},
+      {"_mps2", "m/s^2"},     {"_mps", "m/s"},   {"_per_s2", "1/s^2"},
+      {"_per_s", "1/s"},      {"_per_m", "1/m"}, {"_m", "metres"},
+      {"_kg", "kg"},          {"_n", "newtons"}, {"_radps", "rad/s"},
+      {"_rad", "radians"},
   };
   for (const Suffix& s : kSuffixes) {
     if (key.ends_with(s.suffix)) return s.unit;
@@ -161,6 +173,33 @@ std::optional<double> SectionReader::number(std::string_view key, Need need) {
   const auto v = finite_number(*node);
   if (!v) bad_type(key, *node, "a decimal number", what_it_is(*node));
   return v;
+}
+
+std::optional<double> SectionReader::number(std::string_view key, Need need, const Range& range) {
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  const auto v = finite_number(*node);
+  if (!v) {
+    bad_type(key, *node, "a decimal number", what_it_is(*node));
+    return std::nullopt;
+  }
+  if (!inside(*v, range)) {
+    std::string message = setting(key, *node) + " is out of range " + range_text(range);
+    if (const std::string_view unit = unit_of_key(key); !unit.empty()) message += " " + std::string(unit);
+    errors_.add(position_of(node->source()), std::move(message));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<bool> SectionReader::boolean(std::string_view key, Need need) {
+  const toml::node* node = entry(key, need);
+  if (!node) return std::nullopt;
+  if (const auto* b = node->as_boolean()) return b->get();
+  std::string message = setting(key, *node) + ": expected true or false, got " + what_it_is(*node);
+  if (node->is_string()) message += " (a boolean has no quotes)";
+  errors_.add(position_of(node->source()), std::move(message));
+  return std::nullopt;
 }
 
 std::optional<int> SectionReader::cpu(std::string_view key, Need need) {

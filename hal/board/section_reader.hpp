@@ -23,6 +23,14 @@ namespace navbox::board {
 
 enum class Need : std::uint8_t { kRequired, kOptional };
 
+/// Bounds of a number key; an open bound excludes its value ((0, 1]: 0 < x <= 1).
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+  bool min_open = false;
+  bool max_open = false;
+};
+
 template <typename E>
 struct Word {
   std::string_view word;
@@ -39,6 +47,10 @@ class SectionReader {
                                                     std::int64_t min, std::int64_t max);
   /// A finite number, integer or float (no range check: the rules check meaning).
   [[nodiscard]] std::optional<double> number(std::string_view key, Need need);
+  /// A finite number inside range ("'kp_per_s2 = -1' in [x] is out of range (0, 100]").
+  [[nodiscard]] std::optional<double> number(std::string_view key, Need need, const Range& range);
+  /// true or false (TOML booleans only: "yes", 1 and "true" are refused).
+  [[nodiscard]] std::optional<bool> boolean(std::string_view key, Need need);
   /// An integer CPU index 0..1023, or "any" (returned as -1).
   [[nodiscard]] std::optional<int> cpu(std::string_view key, Need need);
   /// Array of distinct integers in [min, max]; [] is the empty list.

@@ -4,7 +4,6 @@
 #include <sstream>
 
 namespace navbox::board {
-namespace {
 
 std::string number_text(double v) {
   std::ostringstream s;
@@ -12,8 +11,6 @@ std::string number_text(double v) {
   s << v;
   return s.str();
 }
-
-}  // namespace
 
 SourcePosition position_of(const toml::source_region& region) {
   return {static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};

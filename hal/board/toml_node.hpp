@@ -15,5 +15,7 @@ namespace navbox::board {
 [[nodiscard]] SourcePosition position_of(const toml::source_region& region);
 [[nodiscard]] std::string_view type_words(const toml::node& node);
 [[nodiscard]] std::string toml_text(const toml::node& node);
+/// A number as messages write it (12 significant digits: 0.3, 33.354, 1e-09).
+[[nodiscard]] std::string number_text(double v);
 
 }  // namespace navbox::board

@@ -20,7 +20,7 @@ add_library(navbox_rt_app STATIC
 target_link_libraries(navbox_rt_app PUBLIC
   navbox_rt_core navbox_hal navbox_hal_linux navbox_board
   navbox_driver_adis164xx navbox_driver_adis16470 navbox_driver_camera_trigger navbox_driver_autopilot_can
-  navbox_flight_control navbox_link nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+  navbox_flight_control navbox_vehicle_file navbox_link nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 navbox_target_defaults(navbox_rt_app)
 
 add_executable(navbox-rt main.cpp)

@@ -11,7 +11,8 @@ namespace navbox::app {
 
 namespace lx = hal::linux_port;
 
-StartStatus LinuxHardware::open(const board::BoardConfig& b, const estimation::LrInsOptions& /*filter*/) {
+StartStatus LinuxHardware::open(const board::BoardConfig& b, const estimation::LrInsOptions& /*filter*/,
+                                const control::VehicleParameters& /*vehicle*/) {
   if (b.hal_port == board::HalPort::kMock) {
     std::fprintf(stderr, "navbox-rt: board '%s' has hal_port = mock: its devices are simulated; run it with "
                  "navbox-rt-sim, the simulation build of navbox-rt\n", b.name.c_str());

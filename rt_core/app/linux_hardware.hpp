@@ -13,7 +13,8 @@ namespace navbox::app {
 
 class LinuxHardware final : public RtHardware {
  public:
-  [[nodiscard]] StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter) override;
+  [[nodiscard]] StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter,
+                                 const control::VehicleParameters& vehicle) override;
   [[nodiscard]] RtDevices devices() override { return devices_; }
   [[nodiscard]] StartStatus initial_state(drivers::ImuDriver& imu, hal::Clock& clock, const board::BoardConfig& b,
                                           std::int64_t t0_ns, double datum_sigma_m, InitialState& out) override;

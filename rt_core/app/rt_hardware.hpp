@@ -21,6 +21,7 @@
 #include "rt_core/app/rt_channels.hpp"
 #include "rt_core/app/task_stats.hpp"
 #include "rt_core/app/thread_set.hpp"
+#include "rt_core/control/control_types.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 
 namespace navbox::app {
@@ -49,8 +50,10 @@ class RtHardware {
 
   /// Opens (or builds) the devices of board b; prints what failed and what
   /// to check. filter: the filter's options (the camera the simulated world
-  /// mounts).
-  [[nodiscard]] virtual StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter) = 0;
+  /// mounts); vehicle: the vehicle file's model of the vehicle (the mass a
+  /// simulated mission plans with).
+  [[nodiscard]] virtual StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter,
+                                         const control::VehicleParameters& vehicle) = 0;
   [[nodiscard]] virtual RtDevices devices() = 0;
 
   /// The filter's initial state, for threads that start at t0_ns.

@@ -26,6 +26,7 @@
 #include "rt_core/app/link_task.hpp"
 #include "rt_core/app/thread_set.hpp"
 #include "rt_core/app/trigger_task.hpp"
+#include "rt_core/control/vehicle_file.hpp"
 
 namespace navbox::app {
 
@@ -70,6 +71,22 @@ std::optional<board::BoardConfig> load_rt_board(const std::string& board_dir) {
   return b;
 }
 
+/// The vehicle file the board names, read before any thread; nullopt (after
+/// the errors) when it is not valid.
+std::optional<control::VehicleFile> load_rt_vehicle(const board::BoardConfig& b, const std::string& board_dir,
+                                                    bool quiet) {
+  auto loaded = control::load_vehicle(b.vehicle_file);
+  if (auto* errors = std::get_if<std::vector<board::BoardError>>(&loaded)) {
+    for (const auto& e : *errors) std::fprintf(stderr, "%s\n", board::format(e).c_str());
+    std::fprintf(stderr, "navbox-rt: the vehicle file of board '%s' has %zu error(s); fix them "
+                 "(navbox-board-check %s)\n", b.name.c_str(), errors->size(), board_dir.c_str());
+    return std::nullopt;
+  }
+  control::VehicleFile v = std::get<control::VehicleFile>(std::move(loaded));
+  if (!quiet) std::printf("navbox-rt: %s\n", control::summary(v).c_str());
+  return v;
+}
+
 /// The members of the final JSON report on the IMU, the trigger and the autopilot.
 nlohmann::json device_report(const drivers::ImuDriver& imu, const ImuTask& imu_task, const TriggerTask& trigger_task,
                              const ControlTask& control_task) {
@@ -111,12 +128,15 @@ class RtProcess {
     auto b = load_rt_board(options_.board_dir);
     if (!b) return 2;
     board_ = std::move(*b);
+    auto vehicle = load_rt_vehicle(board_, options_.board_dir, options_.quiet);
+    if (!vehicle) return 2;
+    flight_options_ = vehicle->flight;
     policy_ = options_.best_effort ? hal::RtPolicy::kBestEffort : hal::RtPolicy::kStrict;
     if (const int s = lock_memory()) return s;
     channels_ = std::make_unique<RtChannels>();
     // The filter and, on pc-sim, the simulated camera use the board's extrinsics.
     filter_options_ = filter_options(board_);
-    if (const int s = hardware_.open(board_, filter_options_)) return s;
+    if (const int s = hardware_.open(board_, filter_options_, flight_options_.vehicle)) return s;
     if (const int s = start_drivers()) return s;
     if (const int s = initialize_filter()) return s;
     if (const int s = open_dds()) return s;
@@ -284,7 +304,7 @@ class RtProcess {
   lx::LinuxClock clock_;
   std::unique_ptr<RtChannels> channels_;
   estimation::LrInsOptions filter_options_;
-  const control::FlightControlOptions flight_options_;
+  control::FlightControlOptions flight_options_;  ///< from the board's vehicle file
   ImuStart imu_;
   std::unique_ptr<drivers::AutopilotLink> autopilot_;
   std::unique_ptr<drivers::CameraTriggerCapture> capture_;

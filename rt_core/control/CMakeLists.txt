@@ -15,3 +15,10 @@ navbox_control_library(navbox_flight_supervision low_level_state_machine.cpp fus
                        emergency_descent.cpp)
 navbox_control_library(navbox_flight_control flight_control.cpp)
 target_link_libraries(navbox_flight_control PUBLIC navbox_control navbox_flight_supervision)
+
+# The vehicle file (boards/vehicles/<name>.toml) -> FlightControlOptions, read
+# with the board file's machinery (navbox_board, toml++). Start-up code only:
+# not linked into the RT libraries above.
+navbox_control_library(navbox_vehicle_file vehicle_file.cpp)
+target_link_libraries(navbox_vehicle_file PUBLIC navbox_flight_control navbox_board
+                      PRIVATE tomlplusplus::tomlplusplus)

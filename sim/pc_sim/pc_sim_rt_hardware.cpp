@@ -12,10 +12,10 @@
 
 namespace navbox::app {
 
-StartStatus PcSimRtHardware::load_mission() {
+StartStatus PcSimRtHardware::load_mission(double mass_kg) {
   if (command_line_.mission.empty()) return 0;
   try {
-    mission_ = sim::make_mission(command_line_.mission, control::FlightControlOptions{}.vehicle.mass_kg);
+    mission_ = sim::make_mission(command_line_.mission, mass_kg);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "navbox-rt: --mission: %s\n", e.what());
     return 2;
@@ -31,14 +31,15 @@ StartStatus PcSimRtHardware::load_mission() {
   return 0;
 }
 
-StartStatus PcSimRtHardware::open(const board::BoardConfig& b, const estimation::LrInsOptions& filter) {
+StartStatus PcSimRtHardware::open(const board::BoardConfig& b, const estimation::LrInsOptions& filter,
+                                  const control::VehicleParameters& vehicle) {
   if (b.hal_port != board::HalPort::kMock) {
     std::fprintf(stderr, "navbox-rt: board '%s' is a real board (hal_port = %s): run it with navbox-rt; "
                  "navbox-rt-sim flies the simulated hardware of a hal_port = mock board such as boards/pc-sim\n",
                  b.name.c_str(), std::string(board::to_string(b.hal_port)).c_str());
     return 2;
   }
-  if (const StartStatus s = load_mission()) return s;
+  if (const StartStatus s = load_mission(vehicle.mass_kg)) return s;
   PcSimOptions p;
   p.seed = command_line_.seed;
   p.imu_model = b.imu->model;

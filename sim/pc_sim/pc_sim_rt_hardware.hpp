@@ -28,7 +28,8 @@ class PcSimRtHardware final : public RtHardware {
  public:
   explicit PcSimRtHardware(const PcSimCommandLine& command_line) : command_line_(command_line) {}
 
-  [[nodiscard]] StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter) override;
+  [[nodiscard]] StartStatus open(const board::BoardConfig& b, const estimation::LrInsOptions& filter,
+                                 const control::VehicleParameters& vehicle) override;
   [[nodiscard]] RtDevices devices() override;
   [[nodiscard]] StartStatus initial_state(drivers::ImuDriver& imu, hal::Clock& clock, const board::BoardConfig& b,
                                           std::int64_t t0_ns, double datum_sigma_m, InitialState& out) override;
@@ -41,7 +42,7 @@ class PcSimRtHardware final : public RtHardware {
   void report(nlohmann::json& final_report) const override;
 
  private:
-  StartStatus load_mission();
+  StartStatus load_mission(double mass_kg);
 
   PcSimCommandLine command_line_;
   std::optional<sim::Mission> mission_;

@@ -1,0 +1,36 @@
+// A vehicle file (boards/vehicles/<name>.toml, format: boards/README.md):
+// every tunable of the flight control (FlightControlOptions) with its unit in
+// the key name, in one section per component. Read with the board file's
+// machinery (hal/board: toml++, SectionReader, did-you-mean, file:line:column
+// messages) and validated like a board file: unknown sections and keys,
+// wrong types, ranges, missing keys. Start-up code: it allocates and reads a
+// file, and runs before any RT thread.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "hal/board/board_error.hpp"
+#include "rt_core/control/flight_control.hpp"
+
+namespace navbox::control {
+
+struct VehicleFile {
+  std::filesystem::path file;  ///< the file it was read from
+  std::string name;            ///< the file's name without .toml
+  std::string description;
+  double span_m = 0.0;  ///< tip to tip; for the operator and clearances, not used by the controller
+  FlightControlOptions flight{};
+};
+
+/// Reads and validates a vehicle file; the vehicle, or every error found (a
+/// TOML syntax error stops the reading).
+[[nodiscard]] std::variant<VehicleFile, std::vector<board::BoardError>> load_vehicle(
+    const std::filesystem::path& file);
+
+/// "vehicle 'thesis-quadrotor' (boards/vehicles/thesis-quadrotor.toml): 0.77 m, 1.7 kg"
+[[nodiscard]] std::string summary(const VehicleFile& v);
+
+}  // namespace navbox::control
