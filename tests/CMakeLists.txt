@@ -2,7 +2,7 @@
 # multi-process DDS tests, navbox-rt as a whole, the tools' own tests,
 # benchmarks, and the layer check.
 include(GoogleTest)
-foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/executive unit/hal_linux unit/board
+foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/executive unit/hal_linux unit/board unit/vehicle_file
             unit/drivers plot bench sim integration rt latency wcet layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

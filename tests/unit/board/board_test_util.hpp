@@ -30,6 +30,7 @@ arch = "x86_64"
 toolchain = "host"
 cpu_count = 2
 hal_port = "mock"
+vehicle = "../vehicles/test.toml"
 
 [imu]
 driver = "adis164xx"
@@ -172,7 +173,10 @@ class BoardText {
   std::vector<std::string> lines_;
 };
 
-/// A temporary project root with boards/ and toolchains/; removed at the end.
+/// A temporary project root with boards/, toolchains/ and the vehicle file the
+/// base board names (boards/vehicles/test.toml: the board reader only checks
+/// that it exists; its contents are the vehicle reader's, tests/unit/vehicle_file);
+/// removed at the end.
 class TempProject {
  public:
   TempProject() {
@@ -182,6 +186,8 @@ class TempProject {
     fs::remove_all(root_);
     fs::create_directories(root_ / "boards");
     fs::create_directories(root_ / "toolchains");
+    fs::create_directories(root_ / "boards" / "vehicles");
+    std::ofstream(root_ / "boards" / "vehicles" / "test.toml") << "# a vehicle file\n";
   }
   ~TempProject() {
     std::error_code ec;

@@ -345,6 +345,38 @@ TEST_F(BoardErrors, ToolchainForAnotherArchitecture) {
                "builds for 'arm', but arch = aarch64 needs CMAKE_SYSTEM_PROCESSOR aarch64");
 }
 
+TEST_F(BoardErrors, VehicleFileMustExist) {
+  const int line = t_.set("board", "vehicle", quoted("../vehicles/nope.toml"));
+  const auto e = load(t_);
+  EXPECT_ERROR(e, line,
+               "vehicle file '../vehicles/nope.toml' (" +
+                   (project_.root() / "boards/vehicles/nope.toml").string() +
+                   ") does not exist: the path is relative to the board folder");
+  ASSERT_EQ(e.size(), 1u) << dump(e);
+  EXPECT_EQ(e[0].column, 11) << "the column of the value";
+  EXPECT_EQ(e[0].file, (project_.root() / "boards/t/board.toml").string());
+}
+
+TEST_F(BoardErrors, VehicleFileIsAFileRelativeToTheBoardFolder) {
+  int line = t_.set("board", "vehicle", quoted("../vehicles"));
+  EXPECT_ERROR(load(t_), line, "vehicle file '../vehicles' (");
+  EXPECT_ERROR(load(t_), line, ") is not a regular file");
+  line = t_.set("board", "vehicle", quoted("/etc/hostname"));
+  EXPECT_ERROR(load(t_), line, "name the vehicle file relative to the board folder");
+  line = t_.set("board", "vehicle", "7");
+  EXPECT_ERROR(load(t_), line, "'vehicle = 7' in [board]: expected a string in quotes, got an integer");
+}
+
+TEST_F(BoardErrors, RtBoardNamesItsVehicleACompanionNone) {
+  const int header = t_.remove("board", "vehicle");
+  EXPECT_ERROR(load(t_), header, "missing key 'vehicle' in [board]");
+  BoardText companion;
+  companion.set("board", "role", quoted("companion"));
+  const int line = companion.key("board", "vehicle");
+  EXPECT_ERROR(load(companion), line,
+               "'vehicle' in [board] is not used on a companion board (role = companion)");
+}
+
 TEST_F(BoardErrors, NameMustMatchTheFolder) {
   const int line = t_.key("board", "name");
   EXPECT_ERROR(load(t_, "other"), line, "name 't' does not match the board folder 'other'");

@@ -18,7 +18,8 @@ namespace {
 std::vector<fs::path> repo_boards() {
   std::vector<fs::path> dirs;
   for (const auto& entry : fs::directory_iterator(NAVBOX_BOARDS_DIR)) {
-    if (entry.is_directory()) dirs.push_back(entry.path());
+    // boards/vehicles/ holds vehicle files, not a board (tests/unit/vehicle_file).
+    if (entry.is_directory() && fs::exists(entry.path() / "board.toml")) dirs.push_back(entry.path());
   }
   std::sort(dirs.begin(), dirs.end());
   return dirs;
@@ -41,6 +42,13 @@ TEST(BoardFiles, EveryBoardInTheRepositoryLoadsWithoutError) {
       }
       if (c->role == Role::kRt) {
         ASSERT_TRUE(c->imu && c->trigger && c->can && c->filter) << dir;
+        EXPECT_EQ(c->vehicle, "../vehicles/thesis-quadrotor.toml") << dir;
+        EXPECT_EQ(c->vehicle_file, dir.lexically_normal().parent_path() / "vehicles/thesis-quadrotor.toml")
+            << dir;
+      } else {
+        EXPECT_TRUE(c->vehicle.empty() && c->vehicle_file.empty()) << dir;
+      }
+      if (c->role == Role::kRt) {
         EXPECT_GT(c->thread(c->imu->thread).priority, c->thread(c->trigger->thread).priority);
         EXPECT_GT(c->thread(c->trigger->thread).priority, c->thread(c->filter->thread).priority);
         EXPECT_GT(c->thread(c->filter->thread).priority, c->thread(c->can->thread).priority);
