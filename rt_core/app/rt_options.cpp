@@ -18,8 +18,8 @@ void add_rt_options(CLI::App& app, RtOptions& o) {
                  "write the final report (per-thread execution times, deadline misses, allocations after start-up, "
                  "filter and link counters, estimate error) as JSON");
   app.add_flag("--quiet", o.quiet, "no health line each second");
-  app.footer("Exit status: 0 done, 1 start-up failure (device, RT permissions, DDS), 2 bad command line or board "
-             "file.");
+  app.footer("Exit status: 0 done, 1 start-up failure (device, RT permissions, DDS), 2 bad command line, board "
+             "file or vehicle file (the board's [board] vehicle).");
 }
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {

@@ -71,10 +71,9 @@ std::optional<board::BoardConfig> load_rt_board(const std::string& board_dir) {
   return b;
 }
 
-/// The vehicle file the board names, read before any thread; nullopt (after
-/// the errors) when it is not valid.
-std::optional<control::VehicleFile> load_rt_vehicle(const board::BoardConfig& b, const std::string& board_dir,
-                                                    bool quiet) {
+/// The vehicle file the board names, read before any thread and printed (even
+/// with --quiet: what flies); nullopt (after the errors) when it is not valid.
+std::optional<control::VehicleFile> load_rt_vehicle(const board::BoardConfig& b, const std::string& board_dir) {
   auto loaded = control::load_vehicle(b.vehicle_file);
   if (auto* errors = std::get_if<std::vector<board::BoardError>>(&loaded)) {
     for (const auto& e : *errors) std::fprintf(stderr, "%s\n", board::format(e).c_str());
@@ -83,7 +82,7 @@ std::optional<control::VehicleFile> load_rt_vehicle(const board::BoardConfig& b,
     return std::nullopt;
   }
   control::VehicleFile v = std::get<control::VehicleFile>(std::move(loaded));
-  if (!quiet) std::printf("navbox-rt: %s\n", control::summary(v).c_str());
+  std::printf("navbox-rt: %s\n", control::summary(v).c_str());
   return v;
 }
 
@@ -128,7 +127,7 @@ class RtProcess {
     auto b = load_rt_board(options_.board_dir);
     if (!b) return 2;
     board_ = std::move(*b);
-    auto vehicle = load_rt_vehicle(board_, options_.board_dir, options_.quiet);
+    auto vehicle = load_rt_vehicle(board_, options_.board_dir);
     if (!vehicle) return 2;
     flight_options_ = vehicle->flight;
     policy_ = options_.best_effort ? hal::RtPolicy::kBestEffort : hal::RtPolicy::kStrict;

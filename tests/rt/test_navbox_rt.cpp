@@ -40,6 +40,30 @@ TEST(NavboxRt, RefusesABadBoardWithItsErrors) {
   EXPECT_NE(read_file(err).find("board 'rpi-cm4' does not fit this machine"), std::string::npos) << read_file(err);
 }
 
+std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& lines);
+
+// The vehicle file the board names is read before anything starts: a bad one
+// stops both builds with its file:line:column errors and exit status 2.
+TEST(NavboxRt, RefusesABadVehicleFileWithItsErrors) {
+  const std::string err = ::testing::TempDir() + "/navbox_rt_bad_vehicle.txt";
+  const std::string board = pc_sim_variant("bad_vehicle", {});
+  const std::string vehicle = board + "/../vehicles/thesis-quadrotor.toml";
+  std::string text = read_file(vehicle);
+  const auto at = text.find("\nmass_kg = 1.7 ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at + 1, std::string("mass_kg = 1.7").size(), "mass_kg = -1.7");
+  std::ofstream(vehicle) << text;
+  for (const char* exe : {NAVBOX_RT, NAVBOX_RT_SIM}) {
+    SCOPED_TRACE(exe);
+    const pid_t rt = spawn({exe, "--board", board, "--best-effort"}, err);
+    EXPECT_EQ(wait_exit(rt), 2);
+    const std::string e = read_file(err);
+    EXPECT_NE(e.find("thesis-quadrotor.toml:14:11: 'mass_kg = -1.7' in [vehicle] is out of range (0, 1000] kg"),
+              std::string::npos) << e;
+    EXPECT_NE(e.find("the vehicle file of board 'pc-sim' has 1 error(s)"), std::string::npos) << e;
+  }
+}
+
 // Each build flies only its own kind of board, and says which one to run.
 TEST(NavboxRt, TheRealBuildRefusesTheSimulatedBoardAndTheSimulationBuildARealOne) {
   const std::string err = ::testing::TempDir() + "/navbox_rt_wrong_build.txt";
@@ -55,7 +79,8 @@ TEST(NavboxRt, TheRealBuildRefusesTheSimulatedBoardAndTheSimulationBuildARealOne
 }
 
 /// boards/pc-sim with some `key = value` lines replaced (an empty value
-/// removes the line), written to a folder of its own; returns that folder.
+/// removes the line), written to a folder of its own beside a copy of
+/// boards/vehicles/; returns that folder.
 std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<std::string, std::string>>& lines) {
   const std::string dir = ::testing::TempDir() + "/navbox_rt_" + name + "_" + std::to_string(getpid()) + "/pc-sim";
   std::filesystem::create_directories(dir);
@@ -69,6 +94,9 @@ std::string pc_sim_variant(const std::string& name, const std::vector<std::pair<
     else board.replace(at + 1, end - at - 1, key + " = " + value);
   }
   std::ofstream(dir + "/board.toml") << board;
+  // The vehicle file the board names, beside it as in boards/ (../vehicles/).
+  std::filesystem::copy(NAVBOX_BOARDS "/vehicles", dir + "/../vehicles",
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
   return dir;
 }
 
