@@ -51,8 +51,9 @@ std::optional<toml::table> parse_toml_file(const std::filesystem::path& file, Er
   const auto size = std::filesystem::file_size(file, ec);
   if (ec || size > kMaxBoardFileBytes) {
     errors.add(0, ec ? "cannot read its size: " + ec.message()
-                     : "is " + std::to_string(size) + " bytes, more than " + std::string(what) + " can be (" +
-                           std::to_string(kMaxBoardFileBytes) + "): is it the right file?");
+                     : "is " + std::to_string(size) + " bytes, more than " + std::string(what) +
+                           " can be (" + std::to_string(kMaxBoardFileBytes) +
+                           "): is it the right file?");
     return std::nullopt;
   }
   std::ifstream in(file, std::ios::binary);

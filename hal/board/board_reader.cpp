@@ -335,9 +335,9 @@ void check_sections_for_role(const toml::table& root, const BoardConfig& config,
                              const ParsedKeys& parsed, ErrorSink& errors) {
   if (!root.contains("dds")) errors.add(0, "missing section [dds]: every board talks DDS");
   if (!root.contains("board")) {
-    errors.add(
-        0,
-        "missing section [board] (name, description, role, arch, toolchain, cpu_count, hal_port)");
+    errors.add(0,
+               "missing section [board] (name, description, role, arch, toolchain, cpu_count, "
+               "hal_port; vehicle on an rt board)");
     return;
   }
   if (!parsed.ok("board", "role")) return;

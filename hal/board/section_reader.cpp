@@ -64,12 +64,10 @@ std::string_view unit_of_key(std::string_view key) {
     std::string_view suffix, unit;
   };
   static constexpr Suffix kSuffixes[] = {
-      {"_hz", "Hz"},          {"_bps", "bit/s"}, {"_us", "microseconds"},
-      {"_ns", "nanoseconds"}, {"_s", "seconds"}, {"_bytes", "bytes"},
-      {"_mps2", "m/s^2"},     {"_mps", "m/s"},   {"_per_s2", "1/s^2"},
-      {"_per_s", "1/s"},      {"_per_m", "1/m"}, {"_m", "metres"},
-      {"_kg", "kg"},          {"_n", "newtons"}, {"_radps", "rad/s"},
-      {"_rad", "radians"},
+      {"_hz", "Hz"},        {"_bps", "bit/s"},   {"_us", "microseconds"}, {"_ns", "nanoseconds"},
+      {"_s", "seconds"},    {"_bytes", "bytes"}, {"_mps2", "m/s^2"},      {"_mps", "m/s"},
+      {"_per_s2", "1/s^2"}, {"_per_s", "1/s"},   {"_per_m", "1/m"},       {"_m", "metres"},
+      {"_kg", "kg"},        {"_n", "newtons"},   {"_radps", "rad/s"},     {"_rad", "radians"},
   };
   for (const Suffix& s : kSuffixes) {
     if (key.ends_with(s.suffix)) return s.unit;
@@ -185,7 +183,8 @@ std::optional<double> SectionReader::number(std::string_view key, Need need, con
   }
   if (!inside(*v, range)) {
     std::string message = setting(key, *node) + " is out of range " + range_text(range);
-    if (const std::string_view unit = unit_of_key(key); !unit.empty()) message += " " + std::string(unit);
+    if (const std::string_view unit = unit_of_key(key); !unit.empty())
+      message += " " + std::string(unit);
     errors_.add(position_of(node->source()), std::move(message));
     return std::nullopt;
   }

@@ -1,10 +1,10 @@
-// Reads the typed values of one board-file section, a TOML table: strings,
-// integers (no float where an integer belongs), finite numbers, words from a
-// fixed set, arrays. Each key the reader is asked for becomes a known key;
-// finish() then reports every other key of the table as unknown, with a
-// did-you-mean. A value of the wrong type is reported with the type it has
-// and the unit the key name gives ('speed_hz' -> Hz), so that "2MHz" gets
-// "units belong in the key name".
+// Reads the typed values of one section of a board file (or of a vehicle
+// file, rt_core/control/vehicle_file.cpp), a TOML table: strings, integers
+// (no float where an integer belongs), finite numbers (with or without a
+// range), booleans, words from a fixed set, arrays. Each key the reader is asked for becomes a
+// known key; finish() then reports every other key of the table as unknown, with a did-you-mean. A
+// value of the wrong type is reported with the type it has and the unit the key name gives
+// ('speed_hz' -> Hz), so that "2MHz" gets "units belong in the key name".
 #pragma once
 
 #include <toml++/toml.h>

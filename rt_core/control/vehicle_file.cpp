@@ -155,7 +155,9 @@ class Reader {
     }
   }
 
-  void flight_mode(SectionReader& r, FlightMode& mode) { read_keys<FlightMode>(r, mode, kModeKeys); }
+  void flight_mode(SectionReader& r, FlightMode& mode) {
+    read_keys<FlightMode>(r, mode, kModeKeys);
+  }
 
   void state_machine(SectionReader& r) {
     read_keys<LowLevelStateMachineOptions>(r, v_.flight.machine, kMachineKeys);
@@ -176,8 +178,8 @@ class Reader {
     if (beta) d.gains.beta = *beta;
     if (alpha && beta && !d.gains.valid()) {
       errors_.add(r.where("beta"),
-                  "'alpha = " + board::number_text(*alpha) + "', 'beta = " +
-                      board::number_text(*beta) +
+                  "'alpha = " + board::number_text(*alpha) +
+                      "', 'beta = " + board::number_text(*beta) +
                       "' in [emergency_descent] are outside the alpha-beta filter's stability "
                       "triangle: 0 < alpha < 2, 0 < beta < 4 - 2 alpha");
     }
@@ -202,8 +204,8 @@ void check_rules(const toml::table& root, const VehicleFile& v, ErrorSink& error
     errors.add(at("position_controller", "min_thrust_fraction"),
                "'min_thrust_fraction' in [position_controller] must be below "
                "'max_thrust_fraction' (" +
-                   board::number_text(f.gains.min_thrust_fraction) + " >= " +
-                   board::number_text(f.gains.max_thrust_fraction) + ")");
+                   board::number_text(f.gains.min_thrust_fraction) +
+                   " >= " + board::number_text(f.gains.max_thrust_fraction) + ")");
   }
   const double hover = f.vehicle.hover_fraction();
   if (!(hover < f.gains.max_thrust_fraction)) {
@@ -230,9 +232,10 @@ void read_sections(const toml::table& root, VehicleFile& v, ErrorSink& errors,
     const bool known = std::find(names.begin(), names.end(), name) != names.end();
     if (!node.is_table()) {
       errors.add(board::position_of(key.source()),
-                 known ? "'" + std::string(name) + "' is a section: write [" + std::string(name) +
-                             "] and its keys on the lines below it"
-                       : "key '" + std::string(name) + "' outside any section: start with [vehicle]");
+                 known
+                     ? "'" + std::string(name) + "' is a section: write [" + std::string(name) +
+                           "] and its keys on the lines below it"
+                     : "key '" + std::string(name) + "' outside any section: start with [vehicle]");
     } else if (!known) {
       errors.add(board::position_of(node.source()),
                  "unknown section [" + std::string(name) + "]" + board::did_you_mean(name, names));
@@ -242,8 +245,9 @@ void read_sections(const toml::table& root, VehicleFile& v, ErrorSink& errors,
     const auto* table = root.get_as<toml::table>(name);
     if (!table) {
       if (!root.contains(name)) {
-        errors.add(0, "missing section [" + std::string(name) + "]: a vehicle file holds every "
-                      "section (boards/vehicles/thesis-quadrotor.toml has them all)");
+        errors.add(0, "missing section [" + std::string(name) +
+                          "]: a vehicle file holds every "
+                          "section (boards/vehicles/thesis-quadrotor.toml has them all)");
       }
       continue;
     }
@@ -268,9 +272,10 @@ void read_sections(const toml::table& root, VehicleFile& v, ErrorSink& errors,
         const std::string sub = "flight_modes." + std::string(mode);
         if (!node.is_table()) {
           errors.add(board::position_of(key.source()),
-                     "'" + std::string(mode) + "' in [flight_modes] is not a flight mode: its "
-                     "keys belong in a [flight_modes.<mode>] section ([flight_modes.fast], "
-                     "[flight_modes.careful], [flight_modes.accurate])");
+                     "'" + std::string(mode) +
+                         "' in [flight_modes] is not a flight mode: its "
+                         "keys belong in a [flight_modes.<mode>] section ([flight_modes.fast], "
+                         "[flight_modes.careful], [flight_modes.accurate])");
         } else if (std::find(modes.begin(), modes.end(), mode) == modes.end()) {
           errors.add(board::position_of(node.source()),
                      "unknown flight mode [" + sub + "]" + board::did_you_mean(mode, modes) +

@@ -55,9 +55,11 @@ void check_vehicle(const fs::path& file, const Options& options,
 std::vector<fs::path> vehicle_files_of(const fs::path& dir) {
   std::vector<fs::path> files;
   std::error_code ec;
-  if (!fs::is_directory(dir, ec) || fs::exists(dir / navbox::board::kBoardFileName, ec)) return files;
+  if (!fs::is_directory(dir, ec) || fs::exists(dir / navbox::board::kBoardFileName, ec))
+    return files;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".toml")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -106,7 +108,8 @@ int main(int argc, char** argv) {
                "architecture, SPI/GPIO device nodes, CAN and network interfaces);\n"
                "run it on the board itself");
   app.add_flag("--quiet", options.quiet, "print errors only");
-  app.add_option("board-dir", options.dirs, "board folders (boards/pc-sim), vehicle files or folders of them\n"
+  app.add_option("board-dir", options.dirs,
+                 "board folders (boards/pc-sim), vehicle files or folders of them\n"
                  "(boards/vehicles/)")
       ->required()
       ->type_name("DIR");

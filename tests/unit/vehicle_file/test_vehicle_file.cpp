@@ -153,7 +153,8 @@ BoardText shipped_text() {
 class VehicleErrors : public ::testing::Test {
  protected:
   /// Writes text as <dir>/<name>.toml and loads it; its errors.
-  std::vector<BoardError> load(const BoardText& text, const std::string& name = "thesis-quadrotor") {
+  std::vector<BoardError> load(const BoardText& text,
+                               const std::string& name = "thesis-quadrotor") {
     return load_raw(text.str(), name);
   }
   std::vector<BoardError> load_raw(const std::string& text,
@@ -187,9 +188,8 @@ TEST(VehicleFile, ShippedFileIsExactlyTheCompiledInDefaults) {
     EXPECT_EQ(got[i].second, want[i].second) << got[i].first;  // exact, not near
   }
   EXPECT_EQ(v.flight.vehicle.hover_fraction(), FlightControlOptions{}.vehicle.hover_fraction());
-  EXPECT_EQ(summary(v),
-            "vehicle 'thesis-quadrotor' (" + kShipped.string() +
-                "): 0.77 m, 1.70 kg, max thrust 33.4 N");
+  EXPECT_EQ(summary(v), "vehicle 'thesis-quadrotor' (" + kShipped.string() +
+                            "): 0.77 m, 1.70 kg, max thrust 33.4 N");
 }
 
 /// Each number key of the shipped file, changed alone, changes exactly the field of its
@@ -303,7 +303,8 @@ TEST_F(VehicleErrors, ValuesOutOfTheirRange) {
                "'max_tilt_rad = 1.6' in [position_controller] is out of range (0, "
                "1.57079632679) radians");
   EXPECT_ERROR(e, window, "'innovation_window = 65' in [fusion_monitor] is out of range 1..64");
-  EXPECT_ERROR(e, dwell, "'dwell_s = -0.5' in [flight_modes.accurate] is out of range [0, 3600] seconds");
+  EXPECT_ERROR(e, dwell,
+               "'dwell_s = -0.5' in [flight_modes.accurate] is out of range [0, 3600] seconds");
   EXPECT_ERROR(e, nan, "'mass_kg = nan' in [vehicle]: expected a decimal number in kg, got nan");
   EXPECT_EQ(e.size(), 5u) << dump(e);
 }
@@ -354,13 +355,16 @@ TEST_F(VehicleErrors, NameMustMatchTheFileName) {
 TEST_F(VehicleErrors, RulesBetweenKeys) {
   const int min = t_.set("position_controller", "min_thrust_fraction", "0.95");
   auto e = load(t_);
-  EXPECT_ERROR(e, min, "'min_thrust_fraction' in [position_controller] must be below 'max_thrust_fraction' (0.95 >= 0.9)");
+  EXPECT_ERROR(e, min,
+               "'min_thrust_fraction' in [position_controller] must be below 'max_thrust_fraction' "
+               "(0.95 >= 0.9)");
 
   t_ = shipped_text();
   const int thrust = t_.set("vehicle", "mass_kg", "3.2");
   e = load(t_);
   EXPECT_ERROR(e, thrust + 1,
-               "'max_thrust_n' in [vehicle] cannot hover the vehicle: mass_kg x g needs 0.941176470588 of it, at or above [position_controller] max_thrust_fraction = 0.9");
+               "'max_thrust_n' in [vehicle] cannot hover the vehicle: mass_kg x g needs "
+               "0.941176470588 of it, at or above [position_controller] max_thrust_fraction = 0.9");
 
   t_ = shipped_text();
   t_.set("emergency_descent", "alpha", "1.9");
