@@ -3,7 +3,7 @@
 # benchmarks, and the layer check.
 include(GoogleTest)
 foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/executive unit/hal_linux unit/board
-            unit/drivers plot bench sim integration rt latency wcet layers)
+            unit/drivers plots bench sim integration rt latency wcet layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

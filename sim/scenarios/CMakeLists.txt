@@ -8,8 +8,10 @@ add_library(navbox_sim_scenarios STATIC
   landmark_variant_naive_double.cpp
   landmark_variant_naive_float.cpp
   landmark_variant_ud_double.cpp
-  landmark_variant_ud_float.cpp)
-target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot navbox_alloc_counter
+  landmark_variant_ud_float.cpp
+  report_figure.cpp
+  tum_trajectory.cpp)
+target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot_data navbox_alloc_counter
                                                   nlohmann_json::nlohmann_json)
 navbox_target_defaults(navbox_sim_scenarios)
 

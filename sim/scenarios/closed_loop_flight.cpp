@@ -274,7 +274,11 @@ FlyResult run_fly(const FlyConfig& config) {
                  .p_est_m = frame.position(in.fusion.estimate.p_nav_m),
                  .p_ref_m = frame.position(fc.reference().p_nav_m),
                  .thrust_fraction = cmd.thrust_fraction,
-                 .clearance_m = clearance_m});
+                 .clearance_m = clearance_m,
+                 .q_true = truth.q_nav_body,
+                 .q_est = Eigen::Quaterniond(frame.r) * in.fusion.estimate.q_nav_body,
+                 .q_ref = Eigen::Quaterniond(frame.r) *
+                          Eigen::Quaterniond(Eigen::AngleAxisd(fc.reference().yaw_rad, Eigen::Vector3d::UnitZ()))});
 
     const bool after_emergency = metrics.emergency_end_s() >= 0.0 && t_s > metrics.emergency_end_s() + 1.0;
     if ((script.finished() && state == FlightState::kPoweredOff) || after_emergency || t_s >= mission.timeout_s) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/mission/mission.hpp"
+#include "sim/scenarios/tum_trajectory.hpp"
 
 namespace navbox::sim {
 
@@ -25,13 +26,15 @@ struct FlyConfig {
   bool events = true;         ///< false: the mission's events are not injected (baseline runs)
   double camera_hz = 14.6;    ///< Paper 3 §4.1: 14.6 Hz stereo
   double vo_delay_s = 0.1;
-  bool record = false;        ///< keep time series for plots
+  bool record = false;        ///< keep time series for the figure and the TUM trajectories
 };
 
 /// Time series at the control rate (only when FlyConfig::record).
 struct FlySeries {
   std::vector<double> t_s, state, tracking_error_m, estimate_error_m, thrust, clearance_m;
   std::array<std::vector<double>, 3> p_true, p_est, p_ref;
+  /// In the world frame of the truth; the estimate once the fusion runs.
+  TumTrajectory truth_poses, estimate_poses, reference_poses;
 };
 
 struct FlyResult {

@@ -9,6 +9,8 @@
 #include "sim/mission/mission.hpp"
 #include "sim/scenarios/commands.hpp"
 #include "sim/scenarios/fly_report.hpp"
+#include "sim/scenarios/report_figure.hpp"
+#include "sim/scenarios/tum_trajectory.hpp"
 
 namespace navbox::sim {
 
@@ -18,7 +20,7 @@ struct FlyCommandLine {
   FlyConfig config;
   int seeds = 1;
   bool no_observer = false;
-  std::string json_path, plot_path;
+  std::string json_path, plot_path, tum_prefix;
 };
 
 FlyResult fly_one(const FlyConfig& c) {
@@ -42,11 +44,12 @@ double max_track_difference(const FlyResult& a, const FlyResult& b) {
 int run_fly_command(FlyCommandLine& line) {
   FlyConfig& c = line.config;
   c.observer = !line.no_observer;
-  c.record = !line.plot_path.empty();
+  c.record = !line.plot_path.empty() || !line.tum_prefix.empty();
   const int seeds = line.seeds;
 
   JsonReport report = {{"command", "fly"}, {"mission", c.mission}};
   JsonReport runs = JsonReport::array();
+  FlyResult first_run;  // the recorded run (with --plot or --tum)
   bool all_ok = true;
   double worst_tracking = 0.0, worst_clearance = std::numeric_limits<double>::infinity(), worst_touchdown = 0.0;
   for (int k = 0; k < seeds; ++k) {
@@ -56,7 +59,7 @@ int run_fly_command(FlyCommandLine& line) {
     const FlyResult r = fly_one(run);
     print_fly_summary(run, r);
     runs.push_back(fly_json(run, r));
-    if (run.record) save_fly_plot(line.plot_path, run, r);
+    if (run.record) first_run = r;
     all_ok = all_ok && !r.crashed;
     worst_tracking = std::max(worst_tracking, r.tracking_rms_m);
     worst_clearance = std::min(worst_clearance, r.min_clearance_m);
@@ -87,8 +90,20 @@ int run_fly_command(FlyCommandLine& line) {
   report["min_clearance_m"] = worst_clearance;
   report["max_touchdown_speed_mps"] = worst_touchdown;
   report["all_safe"] = all_ok;
+  const int status = all_ok ? 0 : 1;
+  if (!line.tum_prefix.empty()) {
+    write_tum(tum_path(line.tum_prefix, "truth"), first_run.series.truth_poses);
+    write_tum(tum_path(line.tum_prefix, "estimate"), first_run.series.estimate_poses);
+    write_tum(tum_path(line.tum_prefix, "reference"), first_run.series.reference_poses);
+  }
+  if (!line.plot_path.empty()) {
+    const ReportFigure figure = report_figure(line.json_path, line.plot_path);
+    report["plot"] = write_fly_series(figure.beside_json("_series.csv"), first_run);
+    const int drawn = draw_report_figure("plot_fly.py", report, figure);
+    return drawn != 0 ? drawn : status;
+  }
   if (!line.json_path.empty()) save_json_report(report, line.json_path);
-  return all_ok ? 0 : 1;
+  return status;
 }
 
 }  // namespace
@@ -104,14 +119,22 @@ Command add_fly_command(CLI::App& program) {
       "CAN bus, the real autopilot-link driver. Missions: square, window, gusts, failsafe (odometry dies), "
       "failsafe-fusion (the fusion dies), disturbance (2 m/s^2 step, also flown without the observer), "
       "switch (a reference switch in flight, compared with the same flight without it), hop. "
-      "Exit status 1 when any run crashed.");
+      "Exit status 1 when any run crashed, 2 when the --plot figure cannot be drawn.");
   app->add_option("--mission", c.mission, "the mission to fly")->check(CLI::IsMember(mission_names()));
   app->add_option("--seed", c.seed, "noise seed of the first run");
   app->add_option("--seeds", line->seeds, "fly this many seeds from --seed on and report the worst")
       ->check(CLI::Range(1, 1000));
   app->add_flag("--no-observer", line->no_observer, "fly without the disturbance observer");
   app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");
-  app->add_option("--plot", line->plot_path, "draw the first run into FILE.png")->option_text("FILE.png");
+  app->add_option("--plot", line->plot_path,
+                  "draw the first run into FILE.png with sim/plots/plot_fly.py (python3-matplotlib); its series "
+                  "go beside the JSON report (--json, else FILE.json) as *_series.csv; exit status 2 when the "
+                  "figure cannot be drawn")
+      ->option_text("FILE.png");
+  app->add_option("--tum", line->tum_prefix,
+                  "write the first run's truth, estimate and reference (world frame, control rate) in TUM "
+                  "format to PREFIX_truth.tum, PREFIX_estimate.tum and PREFIX_reference.tum")
+      ->option_text("PREFIX");
   return {app, [line] { return run_fly_command(*line); }};
 }
 

@@ -10,6 +10,8 @@
 #include "sim/scenarios/commands.hpp"
 #include "sim/scenarios/landmark_report.hpp"
 #include "sim/scenarios/number_in.hpp"
+#include "sim/scenarios/report_figure.hpp"
+#include "sim/scenarios/tum_trajectory.hpp"
 
 namespace navbox::sim {
 
@@ -21,7 +23,7 @@ struct LandmarkCommandLine {
   std::string rotation = "yaw";
   int seeds = 0;  ///< lr24h --seeds; 0: one flight
   bool no_gravity = false, no_fej = false;
-  std::string json_path, plot_path;
+  std::string json_path, plot_path, tum_prefix;
 };
 
 void add_landmark_options(CLI::App& app, LandmarkCommandLine& line) {
@@ -114,12 +116,21 @@ int run_seeds(const LandmarkConfig& base, int count, const LandmarkCommandLine& 
 int run_lr24h_command(const LandmarkCommandLine& line) {
   LandmarkConfig c = landmark_config(line);
   if (line.seeds > 0) return run_seeds(c, line.seeds, line);
-  c.record = !line.plot_path.empty();
+  c.record = !line.plot_path.empty() || !line.tum_prefix.empty();
   std::fprintf(stderr, "flying %.1f h among four landmarks with reference switching...\n", c.hours);
   const LandmarkResult r = run_landmark_flight(c, FilterVariant::kUdDouble);
   print_landmark_summary(r);
-  save_json(landmark_json(c, r), line);
-  if (!line.plot_path.empty()) save_landmark_plot(line.plot_path, c, r);
+  JsonReport report = landmark_json(c, r);
+  if (!line.tum_prefix.empty()) {
+    write_tum(tum_path(line.tum_prefix, "truth"), r.series.truth_poses);
+    write_tum(tum_path(line.tum_prefix, "estimate"), r.series.estimate_poses);
+  }
+  if (!line.plot_path.empty()) {
+    const ReportFigure figure = report_figure(line.json_path, line.plot_path);
+    report["plot"] = write_landmark_series(figure, c, r);
+    return draw_report_figure("plot_landmark.py", report, figure);
+  }
+  save_json(report, line);
   return 0;
 }
 
@@ -183,9 +194,18 @@ Command add_lr24h_command(CLI::App& program) {
                                        "fly K seeds from --seed on, on all cores, and print one row each")
                            ->option_text("K")
                            ->check(CLI::Range(1, 1000));
-  CLI::Option* plot = app->add_option("--plot", line->plot_path, "draw Paper 4 Figs. 1-2 into FILE.png (one run)")
-                          ->option_text("FILE.png");
+  CLI::Option* plot =
+      app->add_option("--plot", line->plot_path,
+                      "draw Paper 4 Figs. 1-2 into FILE.png (one run) with sim/plots/plot_landmark.py "
+                      "(python3-matplotlib); the series go beside the JSON report (--json, else FILE.json) as "
+                      "*_series.csv and *_zoom.csv; exit status 2 when the figure cannot be drawn")
+          ->option_text("FILE.png");
+  CLI::Option* tum = app->add_option("--tum", line->tum_prefix,
+                                     "write the truth and the estimate (world frame of the landmarks, 1 Hz; one "
+                                     "run) in TUM format to PREFIX_truth.tum and PREFIX_estimate.tum")
+                         ->option_text("PREFIX");
   seeds->excludes(plot);
+  seeds->excludes(tum);
   return {app, [line] { return run_lr24h_command(*line); }};
 }
 

@@ -9,11 +9,11 @@
 #include <thread>
 #include <vector>
 
-#include "sim/plot/plot.hpp"
 #include "sim/scenarios/commands.hpp"
 #include "sim/scenarios/flight_scenario.hpp"
 #include "sim/scenarios/json_report.hpp"
 #include "sim/scenarios/number_in.hpp"
+#include "sim/scenarios/report_figure.hpp"
 
 namespace navbox::sim {
 
@@ -53,42 +53,6 @@ std::vector<Cell> make_grid(bool quick, int runs) {
     }
   }
   return grid;
-}
-
-void save_plot(const std::string& path, const std::vector<Cell>& grid) {
-  using namespace navbox::plot;
-  Figure fig(1200, 1400, 4);
-  fig.title("Monte Carlo: mean RMSE over runs (Paper 3 Fig. 15)");
-  std::vector<double> freqs;
-  for (const Cell& c : grid) {
-    if (freqs.empty() || freqs.back() != c.f_hz) freqs.push_back(c.f_hz);
-  }
-  std::vector<double> f_axis, p_at_min_delay, v_at_min_delay;
-  for (double f : freqs) {
-    std::vector<double> d, p, v;
-    for (const Cell& c : grid) {
-      if (c.f_hz != f) continue;
-      d.push_back(c.delay_s);
-      p.push_back(c.rmse_position_m);
-      v.push_back(c.rmse_velocity_mps);
-    }
-    char label[32];
-    std::snprintf(label, sizeof(label), "f = %.1f Hz", f);
-    fig.panel(0).line(d, p, {.label = label});
-    fig.panel(1).line(d, v, {.label = label});
-    f_axis.push_back(f);
-    p_at_min_delay.push_back(p.front());
-    v_at_min_delay.push_back(v.front());
-  }
-  fig.panel(0).title("a) position RMSE vs delay").x_label("delay [s]").y_label("m");
-  fig.panel(1).title("b) velocity RMSE vs delay").x_label("delay [s]").y_label("m/s");
-  fig.panel(2).title("c) position RMSE vs frequency (shortest delay)").x_label("f [Hz]").y_label("m")
-      .line(f_axis, p_at_min_delay, {.label = "position"})
-      .scatter(f_axis, p_at_min_delay, {});
-  fig.panel(3).title("d) velocity RMSE vs frequency (shortest delay)").x_label("f [Hz]").y_label("m/s")
-      .line(f_axis, v_at_min_delay, {.label = "velocity"})
-      .scatter(f_axis, v_at_min_delay, {});
-  fig.save_png(path);
 }
 
 int run_montecarlo_command(const MontecarloCommandLine& line) {
@@ -147,8 +111,10 @@ int run_montecarlo_command(const MontecarloCommandLine& line) {
                      {"rmse_velocity_mps", c.rmse_velocity_mps}});
   }
   report["cells"] = cells;
+  if (!line.plot_path.empty()) {
+    return draw_report_figure("plot_montecarlo.py", report, report_figure(line.json_path, line.plot_path));
+  }
   if (!line.json_path.empty()) save_json_report(report, line.json_path);
-  if (!line.plot_path.empty()) save_plot(line.plot_path, grid);
   return 0;
 }
 
@@ -169,7 +135,10 @@ Command add_montecarlo_command(CLI::App& program) {
   app->add_option("--duration", line->duration_s, "flight time [s]")
       ->check(number_in(1.0, 300.0, Ends::kOpenBelow));
   app->add_option("--json", line->json_path, "write the report as JSON to FILE")->option_text("FILE");
-  app->add_option("--plot", line->plot_path, "draw the RMSE curves into FILE.png")->option_text("FILE.png");
+  app->add_option("--plot", line->plot_path,
+                  "draw the RMSE curves from the JSON report (--json, else FILE.json) into FILE.png with "
+                  "sim/plots/plot_montecarlo.py (python3-matplotlib); exit status 2 when it cannot be drawn")
+      ->option_text("FILE.png");
   return {app, [line] { return run_montecarlo_command(*line); }};
 }
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "sim/plot/plot.hpp"
+#include "sim/plots/csv_columns.hpp"
 
 namespace navbox::sim {
 
@@ -88,55 +88,27 @@ void print_flight_summary(const FlightConfig& config, const FlightResult& r) {
               static_cast<unsigned long long>(r.rejections.total()));
 }
 
-void save_flight_plot(const std::string& path, const FlightConfig& config, const FlightResult& r) {
-  using namespace navbox::plot;
+void write_flight_series(const std::filesystem::path& csv, const FlightResult& r) {
   const FlightSeries& s = r.series;
+  std::vector<plots::CsvColumn> columns = {{"t_s", s.t_s}, {"noise_factor", s.noise_factor}};
   const char* axes[3] = {"x", "y", "z"};
   const char* angles[3] = {"roll", "pitch", "yaw"};
-  const Rgb axis_colors[3] = {colors::kBlue, colors::kGreen, colors::kOrange};
-  Figure fig(1400, 2400, 8);
-  char title[160];
-  std::snprintf(title, sizeof(title), "LR-INS flight: f = %.1f Hz, delay = %.0f ms, seed %llu",
-                config.f_hz, config.delay_s * 1e3, static_cast<unsigned long long>(config.seed));
-  fig.title(title);
-  fig.panel(0).title("delta pose noise factor").y_label("factor").line(s.t_s, s.noise_factor, {.label = "s(t)"});
-  auto truth_est = [&](int panel, const char* name, const char* unit,
-                       const std::array<std::vector<double>, 3>& truth,
-                       const std::array<std::vector<double>, 3>& est, const char* const* labels) {
-    Panel& p = fig.panel(std::size_t(panel));
-    p.title(std::string(name) + ": truth (solid), estimate (dashed)").y_label(unit);
-    for (std::size_t i = 0; i < 3; ++i) {
-      p.line(s.t_s, truth[i], {.label = std::string(labels[i]), .color = axis_colors[i]});
-      p.line(s.t_s, est[i], {.color = axis_colors[i], .style = LineStyle::kDashed});
-    }
+  auto add = [&](const char* what, const std::array<std::vector<double>, 3>& v, const char* const* names) {
+    for (std::size_t i = 0; i < 3; ++i) columns.push_back({std::string(what) + "_" + names[i], v[i]});
   };
-  truth_est(1, "position", "m", s.p_true, s.p_est, axes);
-  truth_est(2, "velocity", "m/s", s.v_true, s.v_est, axes);
-  truth_est(3, "attitude", "rad", s.rpy_true, s.rpy_est, angles);
-  auto error_panel = [&](int panel, const char* name, const char* unit,
-                         const std::array<std::vector<double>, 3>& e,
-                         const std::array<std::vector<double>, 3>& s3, const char* const* labels) {
-    Panel& p = fig.panel(std::size_t(panel));
-    p.title(std::string(name) + " error (solid) and 3 sigma (dotted)").y_label(unit);
-    for (std::size_t i = 0; i < 3; ++i) {
-      std::vector<double> neg(s3[i].size());
-      for (std::size_t k = 0; k < neg.size(); ++k) neg[k] = -s3[i][k];
-      p.line(s.t_s, e[i], {.label = std::string(labels[i]), .color = axis_colors[i]});
-      p.line(s.t_s, s3[i], {.color = axis_colors[i], .style = LineStyle::kDotted});
-      p.line(s.t_s, neg, {.color = axis_colors[i], .style = LineStyle::kDotted});
-    }
-  };
-  error_panel(4, "position", "m", s.e_p, s.s3_p, axes);
-  error_panel(5, "velocity", "m/s", s.e_v, s.s3_v, axes);
-  error_panel(6, "attitude", "rad", s.e_att, s.s3_att, angles);
-  // Zoom on the velocity error of the slow square (Fig. 14's scale).
-  Panel& zoom = fig.panel(7);
-  zoom.title("velocity error, 16-150 s (zoom)").x_label("t [s]").y_label("m/s").x_limits(16, 150);
-  for (std::size_t i = 0; i < 3; ++i) {
-    zoom.line(s.t_s, s.e_v[i], {.label = std::string(axes[i]), .color = axis_colors[i]});
-  }
-  zoom.y_limits(-0.1, 0.1);
-  fig.save_png(path);
+  add("p_true", s.p_true, axes);
+  add("p_est", s.p_est, axes);
+  add("v_true", s.v_true, axes);
+  add("v_est", s.v_est, axes);
+  add("att_true", s.rpy_true, angles);
+  add("att_est", s.rpy_est, angles);
+  add("e_p", s.e_p, axes);
+  add("s3_p", s.s3_p, axes);
+  add("e_v", s.e_v, axes);
+  add("s3_v", s.s3_v, axes);
+  add("e_att", s.e_att, angles);
+  add("s3_att", s.s3_att, angles);
+  plots::write_csv_columns(csv, columns);
 }
 
 }  // namespace navbox::sim

@@ -23,6 +23,8 @@ void record(FlightSeries& s, double t, double factor, const TruthState& truth,
             const estimation::DirectState<double>& x, const PoseErrors& e) {
   s.t_s.push_back(t);
   s.noise_factor.push_back(factor);
+  s.truth_poses.push_back({t, truth.p_nav_body_m, truth.q_nav_body});
+  s.estimate_poses.push_back({t, x.p_nav_body_m, x.q_nav_body});
   const Eigen::Vector3d rpy_t = euler_rpy(truth.q_nav_body), rpy_e = euler_rpy(x.q_nav_body);
   for (int i = 0; i < 3; ++i) {
     const auto k = std::size_t(i);

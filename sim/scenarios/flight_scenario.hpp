@@ -9,6 +9,7 @@
 
 #include "rt_core/estimation/lr_ins.hpp"
 #include "sim/scenarios/truth_comparison.hpp"
+#include "sim/scenarios/tum_trajectory.hpp"
 
 namespace navbox::sim {
 
@@ -22,7 +23,7 @@ struct FlightConfig {
   bool gravity = true;
   bool first_estimate_jacobians = true;  ///< LrInsOptions::first_estimate_jacobians
   bool noise_bumps = true;  ///< the slowly varying 1..100 delta-pose noise factor
-  bool record = false;  ///< keep time series for plots
+  bool record = false;  ///< keep time series for the figure and the TUM trajectories
 };
 
 /// Time series at the filter rate (only when FlightConfig::record).
@@ -30,6 +31,7 @@ struct FlightSeries {
   std::vector<double> t_s, noise_factor;
   std::array<std::vector<double>, 3> p_true, p_est, v_true, v_est, rpy_true, rpy_est;
   std::array<std::vector<double>, 3> e_p, s3_p, e_v, s3_v, e_att, s3_att;
+  TumTrajectory truth_poses, estimate_poses;  ///< in the navigation frame
 };
 
 struct FlightResult {

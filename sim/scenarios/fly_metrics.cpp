@@ -63,6 +63,9 @@ void FlyMetrics::add(const FlyPeriod& p) {
     s.p_est[i].push_back(p.p_est_m(int(i)));
     s.p_ref[i].push_back(p.p_ref_m(int(i)));
   }
+  s.truth_poses.push_back({p.t_s, p.p_true_m, p.q_true});
+  s.reference_poses.push_back({p.t_s, p.p_ref_m, p.q_ref});
+  if (p.fusion_running) s.estimate_poses.push_back({p.t_s, p.p_est_m, p.q_est});
 }
 
 void FlyMetrics::finish() {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "rt_core/control/flight_state.hpp"
@@ -24,6 +25,10 @@ struct FlyPeriod {
   Eigen::Vector3d p_ref_m = Eigen::Vector3d::Zero();
   double thrust_fraction = 0.0;
   double clearance_m = 0.0;
+  /// Body-to-world rotations of the truth, the estimate and the reference's yaw.
+  Eigen::Quaterniond q_true = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q_est = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond q_ref = Eigen::Quaterniond::Identity();
 };
 
 class FlyMetrics {

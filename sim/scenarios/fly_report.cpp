@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rt_core/control/flight_state.hpp"
-#include "sim/plot/plot.hpp"
+#include "sim/plots/csv_columns.hpp"
 
 namespace navbox::sim {
 
@@ -60,48 +60,27 @@ void print_fly_summary(const FlyConfig& config, const FlyResult& r) {
   for (const auto& s : r.refusals) std::printf("  refused: %s\n", s.c_str());
 }
 
-void save_fly_plot(const std::string& path, const FlyConfig& config, const FlyResult& r) {
-  using namespace navbox::plot;
+JsonReport write_fly_series(const std::filesystem::path& csv, const FlyResult& r) {
   const FlySeries& s = r.series;
+  std::vector<plots::CsvColumn> columns = {{"t_s", s.t_s},
+                                           {"state", s.state},
+                                           {"tracking_error_m", s.tracking_error_m},
+                                           {"estimate_error_m", s.estimate_error_m},
+                                           {"thrust_fraction", s.thrust},
+                                           {"clearance_m", s.clearance_m}};
   const char* axes[3] = {"x", "y", "z"};
-  const Rgb axis_colors[3] = {colors::kBlue, colors::kGreen, colors::kOrange};
-  Figure fig(1400, 1800, 6);
-  char title[160];
-  std::snprintf(title, sizeof title, "navbox-sim fly --mission %s (seed %llu, observer %s)", r.mission.c_str(),
-                static_cast<unsigned long long>(config.seed), config.observer ? "on" : "off");
-  fig.title(title);
-  Panel& top = fig.panel(0);
-  top.title("top view: truth (solid), estimate (dashed), reference (dotted)").x_label("x [m]").y_label("y [m]");
-  top.line(s.p_true[0], s.p_true[1], {.label = "truth", .color = colors::kBlue});
-  top.line(s.p_est[0], s.p_est[1], {.label = "estimate", .color = colors::kGreen, .style = LineStyle::kDashed});
-  top.line(s.p_ref[0], s.p_ref[1], {.label = "reference", .color = colors::kOrange, .style = LineStyle::kDotted});
-  for (std::size_t i = 0; i < 3; ++i) {
-    Panel& p = fig.panel(1 + i);
-    p.title(std::string(axes[i]) + ": truth (solid), estimate (dashed), reference (dotted)").y_label("m");
-    p.line(s.t_s, s.p_true[i], {.label = "truth", .color = axis_colors[i]});
-    p.line(s.t_s, s.p_est[i], {.label = "estimate", .color = colors::kGreen, .style = LineStyle::kDashed});
-    p.line(s.t_s, s.p_ref[i], {.label = "reference", .color = colors::kOrange, .style = LineStyle::kDotted});
+  for (const auto& [what, v] : {std::pair{"p_true", &s.p_true}, {"p_est", &s.p_est}, {"p_ref", &s.p_ref}}) {
+    for (std::size_t i = 0; i < 3; ++i) columns.push_back({std::string(what) + "_" + axes[i] + "_m", (*v)[i]});
   }
-  Panel& err = fig.panel(4);
-  err.title("tracking error |reference - estimate| (flying) and estimate error |estimate - truth|").y_label("m");
-  err.line(s.t_s, s.tracking_error_m, {.label = "tracking", .color = colors::kBlue});
-  err.line(s.t_s, s.estimate_error_m, {.label = "estimate", .color = colors::kOrange});
-  if (std::isfinite(r.min_clearance_m)) {
-    err.title("tracking error (flying), estimate error and the true clearance to the obstacles");
-    std::vector<double> clearance(s.clearance_m);  // only near the obstacles: the rest is off scale
-    for (double& c : clearance) c = c < 0.5 ? c : std::numeric_limits<double>::quiet_NaN();
-    err.line(s.t_s, clearance, {.label = "clearance < 0.5 m", .color = colors::kRed});
-  }
-  Panel& st = fig.panel(5);
-  std::string states_title = "state machine: ";
+  plots::write_csv_columns(csv, columns);
+  JsonReport state_names = JsonReport::array();
   for (int k = 0; k < int(control::kFlightStateCount); ++k) {
-    states_title += std::to_string(k) + " " + control::flight_state_name(control::FlightState(k)) + (k + 1 < int(control::kFlightStateCount) ? ", " : "");
+    state_names.push_back(control::flight_state_name(control::FlightState(k)));
   }
-  st.title(states_title).x_label("t [s]").y_label("state");
-  st.line(s.t_s, s.state, {.label = "state", .color = colors::kBlue});
-  st.line(s.t_s, s.thrust, {.label = "thrust fraction", .color = colors::kOrange});
-  st.y_limits(-0.5, double(control::kFlightStateCount) - 0.5);
-  fig.save_png(path);
+  return {{"series_csv", csv.filename().string()},
+          {"mission", r.mission},
+          {"min_clearance_m", r.min_clearance_m},
+          {"state_names", state_names}};
 }
 
 }  // namespace navbox::sim

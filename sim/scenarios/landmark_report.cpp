@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "sim/plot/plot.hpp"
+#include "sim/plots/csv_columns.hpp"
 #include "sim/scenarios/flight_report.hpp"
 
 namespace navbox::sim {
@@ -110,50 +110,29 @@ void print_landmark_summary(const LandmarkResult& r) {
               static_cast<unsigned long long>(r.rejections.total()));
 }
 
-void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r) {
-  using namespace navbox::plot;
+JsonReport write_landmark_series(const ReportFigure& figure, const LandmarkConfig& config,
+                                 const LandmarkResult& r) {
   const LandmarkSeries& s = r.series;
-  auto negate = [](const std::vector<double>& v) {
-    std::vector<double> n(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) n[i] = -v[i];
-    return n;
-  };
-  Figure fig(1400, 1800, 5);
-  char title[128];
-  std::snprintf(title, sizeof(title), "LR-INS landmark flight, %.1f h, seed %llu, %llu switches",
-                r.sim_hours, static_cast<unsigned long long>(config.seed),
-                static_cast<unsigned long long>(r.counters.switches));
-  fig.title(title);
-  fig.panel(0).title("x position error and 3 sigma (1 Hz samples)").y_label("m")
-      .line(s.t_h, s.e_px, {.label = "error", .color = colors::kRed})
-      .line(s.t_h, s.s3_px, {.label = "3 sigma", .color = colors::kBlue})
-      .line(s.t_h, negate(s.s3_px), {.color = colors::kBlue});
-  fig.panel(1).title("yaw error and 3 sigma").y_label("rad")
-      .line(s.t_h, s.e_yaw, {.label = "error", .color = colors::kRed})
-      .line(s.t_h, s.s3_yaw, {.label = "3 sigma", .color = colors::kBlue})
-      .line(s.t_h, negate(s.s3_yaw), {.color = colors::kBlue});
-  fig.panel(2).title("running mean NEES per dof (1 = consistent)").x_label("t [h]").y_label("NEES")
-      .line(s.t_h, s.nees_p, {.label = "position"})
-      .line(s.t_h, s.nees_v, {.label = "velocity"})
-      .line(s.t_h, s.nees_att, {.label = "attitude"});
-  auto zoom = [&](int panel, const char* what, const char* unit, const std::vector<double>& e,
-                  const std::vector<double>& s3) {
-    Panel& p = fig.panel(std::size_t(panel));
-    char zoom_title[128];
-    std::snprintf(zoom_title, sizeof(zoom_title), "%s, %.0f s from t0 = %.1f h: o PRF augmented, x switch",
-                  what, config.zoom_length_s, config.zoom_start_h);
-    p.title(zoom_title).x_label("t - t0 [s]").y_label(unit);
-    p.line(s.zoom_t_s, e, {.label = "error", .color = colors::kRed})
-        .line(s.zoom_t_s, s3, {.label = "3 sigma", .color = colors::kBlue})
-        .line(s.zoom_t_s, negate(s3), {.color = colors::kBlue});
-    p.scatter(s.zoom_augment_t_s, std::vector<double>(s.zoom_augment_t_s.size(), 0.0),
-              {.label = "augment", .color = colors::kBlack, .shape = MarkerShape::kCircle});
-    p.scatter(s.zoom_switch_t_s, std::vector<double>(s.zoom_switch_t_s.size(), 0.0),
-              {.label = "switch", .color = colors::kPurple, .shape = MarkerShape::kCross});
-  };
-  zoom(3, "x position error", "m", s.zoom_e_px, s.zoom_s3_px);
-  zoom(4, "yaw error", "rad", s.zoom_e_yaw, s.zoom_s3_yaw);
-  fig.save_png(path);
+  const std::filesystem::path series = figure.beside_json("_series.csv"), zoom = figure.beside_json("_zoom.csv");
+  plots::write_csv_columns(series, {{"t_h", s.t_h},
+                                    {"e_px_m", s.e_px},
+                                    {"s3_px_m", s.s3_px},
+                                    {"e_yaw_rad", s.e_yaw},
+                                    {"s3_yaw_rad", s.s3_yaw},
+                                    {"nees_position", s.nees_p},
+                                    {"nees_velocity", s.nees_v},
+                                    {"nees_attitude", s.nees_att}});
+  plots::write_csv_columns(zoom, {{"t_s", s.zoom_t_s},
+                                  {"e_px_m", s.zoom_e_px},
+                                  {"s3_px_m", s.zoom_s3_px},
+                                  {"e_yaw_rad", s.zoom_e_yaw},
+                                  {"s3_yaw_rad", s.zoom_s3_yaw}});
+  return {{"series_csv", series.filename().string()},
+          {"zoom_csv", zoom.filename().string()},
+          {"zoom_start_h", config.zoom_start_h},
+          {"zoom_length_s", config.zoom_length_s},
+          {"zoom_augment_t_s", s.zoom_augment_t_s},
+          {"zoom_switch_t_s", s.zoom_switch_t_s}};
 }
 
 }  // namespace navbox::sim

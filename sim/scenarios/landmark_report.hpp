@@ -1,4 +1,5 @@
-// JSON, console summary and figure (Paper 4 Figs. 1-2) of landmark flights.
+// JSON, console summary and the series of the figure (Paper 4 Figs. 1-2,
+// sim/plots/plot_landmark.py) of landmark flights.
 #pragma once
 
 #include <string>
@@ -7,6 +8,7 @@
 #include "sim/scenarios/json_report.hpp"
 #include "sim/scenarios/leg_peaks.hpp"
 #include "sim/scenarios/landmark_scenario.hpp"
+#include "sim/scenarios/report_figure.hpp"
 
 namespace navbox::sim {
 
@@ -16,6 +18,9 @@ Trend position_trend(const LandmarkResult& r);
 KsTest leg_peaks_ks(const LandmarkResult& r);
 JsonReport landmark_json(const LandmarkConfig& config, const LandmarkResult& r);
 void print_landmark_summary(const LandmarkResult& r);
-void save_landmark_plot(const std::string& path, const LandmarkConfig& config, const LandmarkResult& r);
+/// Writes the 1 Hz series (*_series.csv) and the zoom window (*_zoom.csv)
+/// beside the figure's JSON; returns the report's "plot" object naming them.
+JsonReport write_landmark_series(const ReportFigure& figure, const LandmarkConfig& config,
+                                 const LandmarkResult& r);
 
 }  // namespace navbox::sim

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/scenarios/truth_comparison.hpp"
+#include "sim/scenarios/tum_trajectory.hpp"
 
 namespace navbox::sim {
 
@@ -22,7 +23,7 @@ struct LandmarkConfig {
   bool gravity = true;
   bool first_estimate_jacobians = true;  ///< LrInsOptions::first_estimate_jacobians
   estimation::SwitchRotation rotation = estimation::SwitchRotation::kYawOnly;
-  bool record = false;              ///< time series (1 Hz) and a zoom window for plots
+  bool record = false;              ///< time series (1 Hz), a zoom window and the TUM trajectories
   double zoom_start_h = 12.0;       ///< Fig. 2: 2 minutes at 12 h
   double zoom_length_s = 120.0;
   int progress_every_s = 3600;      ///< 0: quiet
@@ -33,6 +34,9 @@ struct LandmarkSeries {
   std::vector<double> t_h, e_px, s3_px, e_yaw, s3_yaw, nees_p, nees_v, nees_att;
   std::vector<double> zoom_t_s, zoom_e_px, zoom_s3_px, zoom_e_yaw, zoom_s3_yaw;
   std::vector<double> zoom_augment_t_s, zoom_switch_t_s;
+  /// 1 Hz, in the world frame of the landmarks: the estimate is carried out of
+  /// the filter's current reference frame by that frame's true pose.
+  TumTrajectory truth_poses, estimate_poses;
 };
 
 struct HalfMaxima {

@@ -40,6 +40,10 @@ struct TruthFrame {
     s.q_nav_body = (Eigen::Quaterniond(r.transpose()) * w.q_nav_body).normalized();
     return s;
   }
+  /// A pose of this frame in the world frame.
+  TumPose in_world(double t_s, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) const {
+    return {t_s, r * p + origin, (Eigen::Quaterniond(r) * q).normalized()};
+  }
   void switch_into(const Eigen::Vector3d& p_world, const Eigen::Quaterniond& q_world,
                    const estimation::SwitchEvent& e) {
     const estimation::SwitchRotation rotation = e.rotation;
@@ -184,6 +188,10 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
       s.nees_p.push_back(result.stats.position.nees_mean());
       s.nees_v.push_back(result.stats.velocity.nees_mean());
       s.nees_att.push_back(result.stats.attitude.nees_mean());
+      s.truth_poses.push_back({t_s, truth_world.p_nav_body_m, truth_world.q_nav_body});
+      const auto& x = filter->state();
+      s.estimate_poses.push_back(frame.in_world(t_s, x.p_nav_body_m.template cast<double>(),
+                                                x.q_nav_body.template cast<double>()));
     }
     if (in_zoom) {
       LandmarkSeries& s = result.series;

@@ -17,8 +17,9 @@ constexpr const char* kDescription =
     "keyframe delta-pose sensor (Paper 3), its Monte Carlo grid over sensor rate and delay, the "
     "landmark flight with reference switching over hours (Paper 4), that flight with four filter "
     "implementations, and closed-loop missions flown on the LR-INS estimate by a simulated "
-    "quadrotor. Progress goes to stderr, the summary to stdout; --json FILE writes the report "
-    "and --plot FILE.png its figure.";
+    "quadrotor. Progress goes to stderr, the summary to stdout; --json FILE writes the report, "
+    "--plot FILE.png its figure (matplotlib, from the report and CSV series beside it) and --tum PREFIX "
+    "the trajectories in TUM format.";
 
 /// "navbox-sim" or "navbox-sim lr24h": where the user asks for the options.
 std::string command_path(const CLI::App& program) {

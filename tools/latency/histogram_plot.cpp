@@ -1,4 +1,4 @@
-// cyclictest histogram parsing and the Fig. 6 style plot (see histogram_plot.hpp).
+// cyclictest histogram parsing and the data of the Fig. 6 style plot (see histogram_plot.hpp).
 #include "histogram_plot.hpp"
 
 #include <algorithm>
@@ -7,7 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/plot/plot.hpp"
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/plots/csv_columns.hpp"
+#include "sim/plots/plot_script.hpp"
 
 namespace navbox::latency {
 namespace {
@@ -73,44 +78,45 @@ ParsedHistogram read_histogram_file(const std::string& path) {
   return h;
 }
 
-void plot_histograms(const std::vector<PlotInput>& inputs, const std::string& png_path) {
-  plot::Figure figure(1400, 450 * static_cast<int>(inputs.size()) + 80, inputs.size());
-  figure.title("scheduler latency histograms (cf. thesis Paper 3 Fig. 6)");
-  std::size_t max_bins = 0;
+bool plot_histograms(const std::vector<PlotInput>& inputs, const std::string& png_path) {
+  std::size_t max_bins = 2;
   std::vector<ParsedHistogram> parsed;
   for (const auto& in : inputs) {
     parsed.push_back(read_histogram_file(in.path));
     for (const auto& t : parsed.back().counts) max_bins = std::max(max_bins, t.size());
   }
+  std::vector<std::vector<double>> summed(inputs.size(), std::vector<double>(max_bins, 0.0));
+  std::vector<double> latency_us(max_bins);
+  for (std::size_t i = 0; i < max_bins; ++i) latency_us[i] = static_cast<double>(i);
+  nlohmann::ordered_json histograms = nlohmann::ordered_json::array();
   for (std::size_t p = 0; p < inputs.size(); ++p) {
     const ParsedHistogram& h = parsed[p];
-    std::vector<double> x(max_bins), y(max_bins);
-    for (std::size_t i = 0; i < max_bins; ++i) {
-      std::uint64_t c = 0;
-      for (const auto& t : h.counts) c += i < t.size() ? t[i] : 0;
-      x[i] = static_cast<double>(i);
-      y[i] = std::log10(1.0 + static_cast<double>(c));
+    for (const auto& t : h.counts) {
+      for (std::size_t i = 0; i < t.size(); ++i) summed[p][i] += static_cast<double>(t[i]);
     }
-    const long mn = h.min_us.empty() ? 0 : *std::min_element(h.min_us.begin(), h.min_us.end());
-    const long mx = h.max_us.empty() ? 0 : *std::max_element(h.max_us.begin(), h.max_us.end());
-    double avg = 0;
-    for (long a : h.avg_us) avg += static_cast<double>(a);
-    if (!h.avg_us.empty()) avg /= static_cast<double>(h.avg_us.size());
     std::uint64_t over = 0;
     for (auto o : h.overflows) over += o;
-    const std::string label = inputs[p].label.empty() ? inputs[p].path : inputs[p].label;
-    char title[256];
-    std::snprintf(title, sizeof title, "%s: max/avg/min latency %ld%s/%.0f/%ld us, %zu thread(s) summed", label.c_str(),
-                  mx, over > 0 ? " (out of range)" : "", avg, mn, h.counts.size());
-    figure.panel(p)
-        .title(title)
-        .x_label("latency [us]")
-        .y_label("log10(1 + samples)")
-        .x_limits(0, static_cast<double>(std::max<std::size_t>(max_bins, 2) - 1))
-        .legend(plot::LegendPlacement::kHidden)
-        .line(x, y, {.label = label, .color = plot::palette_color(p)});
+    histograms.push_back({{"label", inputs[p].label.empty() ? inputs[p].path : inputs[p].label},
+                          {"file", inputs[p].path},
+                          {"column", "count_" + std::to_string(p)},
+                          {"threads", h.counts.size()},
+                          {"min_us", h.min_us},
+                          {"avg_us", h.avg_us},
+                          {"max_us", h.max_us},
+                          {"overflows", over}});
   }
-  figure.save_png(png_path);
+  std::vector<plots::CsvColumn> columns = {{"latency_us", latency_us}};
+  for (std::size_t p = 0; p < inputs.size(); ++p) columns.push_back({"count_" + std::to_string(p), summed[p]});
+  const std::filesystem::path png(png_path);
+  const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
+  const std::filesystem::path json = std::filesystem::path(png).replace_extension(".json");
+  plots::write_csv_columns(csv, columns);
+  const nlohmann::ordered_json report = {{"histograms_csv", csv.filename().string()}, {"histograms", histograms}};
+  std::ofstream out(json);
+  out << report.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write " + json.string() + " (does its folder exist?)");
+  out.close();
+  return plots::run_plot_script(NAVBOX_LATENCY_PLOT_SCRIPT, {json.string(), png.string()}, png);
 }
 
 }  // namespace navbox::latency

@@ -1,6 +1,7 @@
 // Reading the -h histogram block that cyclictest and navbox-latency both
 // print, and drawing one or more of them as a PNG in the manner of the
-// thesis' Fig. 6 (latency in µs against the sample count on a log scale).
+// thesis' Fig. 6 (latency in µs against the sample count on a log scale)
+// with matplotlib.
 #pragma once
 
 #include <cstdint>
@@ -21,8 +22,11 @@ struct ParsedHistogram {
 /// the line when it holds no "# Histogram" block or a malformed line.
 ParsedHistogram read_histogram_file(const std::string& path);
 
-/// Renders one panel per input (all threads of a file summed) to `png_path`.
-/// Throws std::runtime_error on unreadable input or an unwritable output.
-void plot_histograms(const std::vector<PlotInput>& inputs, const std::string& png_path);
+/// Writes the inputs (all threads of a file summed, one column each) to
+/// FILE.csv and their figures to FILE.json beside `png_path` and draws one
+/// panel per input with tools/latency/plot_latency.py (python3-matplotlib).
+/// Throws std::runtime_error on unreadable input or unwritable data; returns
+/// false, with the reason on stderr, when the figure could not be drawn.
+bool plot_histograms(const std::vector<PlotInput>& inputs, const std::string& png_path);
 
 }  // namespace navbox::latency

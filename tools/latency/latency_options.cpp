@@ -197,7 +197,10 @@ void add_latency_options(CLI::App& app, LatencyOptions& o, TextOptions& t) {
                                            "give it once per file")
                                 ->option_text("FILE[:LABEL]")
                                 ->expected(1);
-  app.add_option("--plot", o.plot_path, "draw the --plot-input histograms as a PNG like the thesis' Fig. 6, and exit")
+  app.add_option("--plot", o.plot_path,
+                 "draw the --plot-input histograms as a PNG like the thesis' Fig. 6 with "
+                 "tools/latency/plot_latency.py (python3-matplotlib; the data go to PNG's .csv and .json "
+                 "beside it), and exit; exit status 2 when the figure cannot be drawn")
       ->option_text("PNG")
       ->needs(plot_input);
 }

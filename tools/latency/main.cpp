@@ -23,6 +23,7 @@
 #include "filter_load.hpp"
 #include "hal/linux/posix_rt_thread.hpp"
 #include "histogram_plot.hpp"
+#include "sim/plots/plot_script.hpp"
 #include "latency_options.hpp"
 #include "latency_report.hpp"
 #include "load_generator.hpp"
@@ -71,7 +72,7 @@ class DmaLatencyTarget {
 };
 
 int plot_only(const LatencyOptions& o) {
-  plot_histograms(o.plot_inputs, o.plot_path);
+  if (!plot_histograms(o.plot_inputs, o.plot_path)) return navbox::plots::kPlotFailedStatus;
   std::printf("navbox-latency: wrote %s (%zu histogram(s))\n", o.plot_path.c_str(), o.plot_inputs.size());
   return 0;
 }
