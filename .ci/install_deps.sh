@@ -18,6 +18,7 @@ packages=(
   libcli11-dev
   libtomlplusplus-dev
   python3
+  python3-matplotlib
   binutils
 )
 

@@ -38,7 +38,7 @@ set(NAVBOX_WARNING_FLAGS
     -Wredundant-decls
     -Wno-missing-field-initializers
     # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++'s std::string
-    # operator+ (GCC bug 105329); the report plots build titles that way.
+    # operator+ (GCC bug 105329); the reports build CSV column names that way.
     -Wno-restrict)
 
 function(navbox_target_defaults target)

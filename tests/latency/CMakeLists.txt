@@ -6,9 +6,16 @@ add_test(NAME navbox-latency-short
          COMMAND navbox-latency -l 200 -i 1000 -p 80 -m -q -h 200
                  --histfile ${CMAKE_CURRENT_BINARY_DIR}/latency-short.hist
                  --json ${CMAKE_CURRENT_BINARY_DIR}/latency-short.json)
+# The plot through tools/latency/plot_latency.py: the PNG is checked, and the
+# script draws it again from the data navbox-latency wrote beside it.
 add_test(NAME navbox-latency-plot
-         COMMAND navbox-latency --plot ${CMAKE_CURRENT_BINARY_DIR}/latency-short.png
-                 --plot-input ${CMAKE_CURRENT_BINARY_DIR}/latency-short.hist:navbox-latency)
+         COMMAND ${NAVBOX_PYTHON} ${PROJECT_SOURCE_DIR}/tests/plots/check_plot_outputs.py --python ${NAVBOX_PYTHON}
+                 --png ${CMAKE_CURRENT_BINARY_DIR}/latency-short.png
+                 --standalone ${PROJECT_SOURCE_DIR}/tools/latency/plot_latency.py
+                              ${CMAKE_CURRENT_BINARY_DIR}/latency-short_histograms.json
+                              ${CMAKE_CURRENT_BINARY_DIR}/latency-again.png
+                 -- $<TARGET_FILE:navbox-latency> --plot ${CMAKE_CURRENT_BINARY_DIR}/latency-short.png
+                    --plot-input ${CMAKE_CURRENT_BINARY_DIR}/latency-short.hist:navbox-latency)
 set_tests_properties(navbox-latency-short PROPERTIES FIXTURES_SETUP navbox_latency_hist)
 set_tests_properties(navbox-latency-plot PROPERTIES FIXTURES_REQUIRED navbox_latency_hist)
 add_test(NAME navbox-latency-bad-option COMMAND navbox-latency -x)

@@ -108,8 +108,8 @@ bool plot_histograms(const std::vector<PlotInput>& inputs, const std::string& pn
   std::vector<plots::CsvColumn> columns = {{"latency_us", latency_us}};
   for (std::size_t p = 0; p < inputs.size(); ++p) columns.push_back({"count_" + std::to_string(p), summed[p]});
   const std::filesystem::path png(png_path);
-  const std::filesystem::path csv = std::filesystem::path(png).replace_extension(".csv");
-  const std::filesystem::path json = std::filesystem::path(png).replace_extension(".json");
+  const std::string stem = std::filesystem::path(png).replace_extension().string();
+  const std::filesystem::path csv = stem + "_histograms.csv", json = stem + "_histograms.json";
   plots::write_csv_columns(csv, columns);
   const nlohmann::ordered_json report = {{"histograms_csv", csv.filename().string()}, {"histograms", histograms}};
   std::ofstream out(json);

@@ -23,7 +23,8 @@ struct ParsedHistogram {
 ParsedHistogram read_histogram_file(const std::string& path);
 
 /// Writes the inputs (all threads of a file summed, one column each) to
-/// FILE.csv and their figures to FILE.json beside `png_path` and draws one
+/// FILE_histograms.csv and their figures to FILE_histograms.json beside
+/// `png_path` (FILE.png) and draws one
 /// panel per input with tools/latency/plot_latency.py (python3-matplotlib).
 /// Throws std::runtime_error on unreadable input or unwritable data; returns
 /// false, with the reason on stderr, when the figure could not be drawn.

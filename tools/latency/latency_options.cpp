@@ -199,8 +199,8 @@ void add_latency_options(CLI::App& app, LatencyOptions& o, TextOptions& t) {
                                 ->expected(1);
   app.add_option("--plot", o.plot_path,
                  "draw the --plot-input histograms as a PNG like the thesis' Fig. 6 with "
-                 "tools/latency/plot_latency.py (python3-matplotlib; the data go to PNG's .csv and .json "
-                 "beside it), and exit; exit status 2 when the figure cannot be drawn")
+                 "tools/latency/plot_latency.py (python3-matplotlib; the data go beside it as "
+                 "*_histograms.csv and *_histograms.json), and exit; exit status 2 when the figure cannot be drawn")
       ->option_text("PNG")
       ->needs(plot_input);
 }

@@ -13,8 +13,8 @@ import sys
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("data", help="FILE.json that navbox-latency --plot FILE.png writes beside the PNG "
-                                     "(its histograms, FILE.csv, beside it)")
+    parser.add_argument("data", help="FILE_histograms.json that navbox-latency --plot FILE.png writes "
+                                     "beside the PNG (with FILE_histograms.csv)")
     parser.add_argument("png", help="the figure to write (PNG)")
     args = parser.parse_args()
     try:
