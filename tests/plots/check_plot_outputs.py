@@ -59,10 +59,10 @@ def main():
     parser.add_argument("command", nargs=argparse.REMAINDER, help="-- the program and its arguments")
     args = parser.parse_args()
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
-    for path in args.png + args.tum + [s[2] for s in args.standalone]:
-        if os.path.exists(path):
-            os.remove(path)
-    if command:
+    if command:  # what the command is to write must not be left from an earlier run
+        for path in args.png + args.tum + [s[2] for s in args.standalone]:
+            if os.path.exists(path):
+                os.remove(path)
         print("running:", " ".join(command), flush=True)
         status = subprocess.run(command, check=False).returncode
         if status != 0:
