@@ -5,8 +5,11 @@
 #         scenario tests (ctest labels unit, scenario);
 #   tsan: ThreadSanitizer over the executive (lock-free rings, seqlock), the
 #         DDS link and navbox-rt-sim beside navbox-vo (labels executive,
-#         integration, rt); races inside the uninstrumented Cyclone DDS
-#         library are suppressed (tests/tsan.supp).
+#         integration, rt), one at a time; races inside the uninstrumented
+#         Cyclone DDS library are suppressed (tests/tsan.supp). The tests
+#         whose assertions are real-time bounds that TSan's slowdown breaks
+#         (the closed-loop missions, the VO's delivery latency) run in the
+#         ci build only (CMakePresets.json, test preset tsan).
 # usage: tests/run_sanitizers.sh [asan] [tsan]   (default: both)
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
