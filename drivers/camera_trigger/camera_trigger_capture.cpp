@@ -118,30 +118,108 @@ void CameraTriggerCapture::emit(LineState& s, const Candidate& c,
   exposure.t_ns = c.t_ns;
 }
 
-CaptureOutcome CameraTriggerCapture::classify(const hal::EdgeEvent& edge,
-                                              hal::TriggerEvent& exposure) {
-  // Request-wide sequence: any gap is an edge the kernel dropped.
+void CameraTriggerCapture::count_request_gap(const hal::EdgeEvent& edge) {
   if (have_request_seqno_ && edge.seqno != last_request_seqno_ + 1U) {
     const std::uint32_t gap = edge.seqno - last_request_seqno_ - 1U;  // modular
     if (gap < 0x8000'0000U) counters_.request_seqno_gaps += gap;
   }
   have_request_seqno_ = true;
   last_request_seqno_ = edge.seqno;
+}
 
-  LineState* found = find(edge.line);
-  if (found == nullptr) {
-    ++counters_.unconfigured_line;
-    return CaptureOutcome::kRejected;
-  }
-  LineState& s = *found;
-
-  // Per-line sequence over both polarities: gaps are lost edges.
+void CameraTriggerCapture::count_lost_edges(LineState& s, const hal::EdgeEvent& edge) {
   if (s.have_edge && edge.line_seqno != s.last_line_seqno + 1U) {
     const std::uint32_t gap = edge.line_seqno - s.last_line_seqno - 1U;
     if (gap < 0x8000'0000U) s.counters.lost_edges += gap;
   }
   s.have_edge = true;
   s.last_line_seqno = edge.line_seqno;
+}
+
+CaptureOutcome CameraTriggerCapture::lock_schedule(LineState& s, const hal::EdgeEvent& edge,
+                                                   hal::TriggerEvent& exposure) {
+  Candidate first;
+  first.t_ns = edge.t_ns;
+  emit(s, first, exposure);
+  return CaptureOutcome::kExposure;
+}
+
+bool CameraTriggerCapture::close_passed_window(LineState& s, std::int64_t t_ns,
+                                               hal::TriggerEvent& exposure) {
+  if (!(s.pending.active && t_ns > s.pending.window_end_ns)) return false;
+  const Candidate closed = s.pending;
+  s.pending.active = false;
+  emit(s, closed, exposure);
+  return true;
+}
+
+CaptureOutcome CameraTriggerCapture::relock(LineState& s, const hal::EdgeEvent& edge,
+                                            bool emitted, hal::TriggerEvent& exposure) {
+  ++s.counters.relocks;  // camera stopped and restarted: n = 1, new phase
+  Candidate restart;
+  restart.active = true;
+  restart.relock = true;
+  restart.t_ns = edge.t_ns;
+  restart.slot = 1;
+  restart.window_end_ns = edge.t_ns;
+  if (!emitted) {
+    emit(s, restart, exposure);
+    return CaptureOutcome::kExposure;
+  }
+  s.pending = restart;  // handed on by the next step()/flush()
+  return CaptureOutcome::kExposure;
+}
+
+CaptureOutcome CameraTriggerCapture::offer_to_window(LineState& s, std::int64_t t_ns,
+                                                     std::int64_t slot, double residual_ns) {
+  if (s.pending.active) {
+    // Same window (an edge past its end closed it before): closest wins.
+    ++s.counters.rejected[std::size_t(TriggerRejection::kSuperseded)];
+    if (std::fabs(residual_ns) < std::fabs(s.pending.residual_ns)) {
+      s.pending.t_ns = t_ns;
+      s.pending.residual_ns = residual_ns;
+      return CaptureOutcome::kPending;
+    }
+    return CaptureOutcome::kRejected;
+  }
+  s.pending.active = true;
+  s.pending.relock = false;
+  s.pending.t_ns = t_ns;
+  s.pending.slot = slot;
+  s.pending.residual_ns = residual_ns;
+  s.pending.window_end_ns =
+      std::llround(s.t_ref_ns + static_cast<double>(slot) * s.period_ns + s.tolerance_ns);
+  return CaptureOutcome::kPending;
+}
+
+CaptureOutcome CameraTriggerCapture::schedule_edge(LineState& s, const hal::EdgeEvent& edge,
+                                                   bool emitted, hal::TriggerEvent& exposure) {
+  const double t = static_cast<double>(edge.t_ns);
+  const double since_ref_ns = t - s.t_ref_ns;
+  if (since_ref_ns < s.period_ns - s.tolerance_ns) return reject(s, TriggerRejection::kTooSoon);
+  const std::int64_t slot = std::llround(since_ref_ns / s.period_ns);
+  const double residual_ns = t - (s.t_ref_ns + static_cast<double>(slot) * s.period_ns);
+  if (std::fabs(residual_ns) > s.tolerance_ns) return reject(s, TriggerRejection::kOffSchedule);
+  const CaptureOutcome edge_outcome = offer_to_window(s, edge.t_ns, slot, residual_ns);
+  if (!emitted && std::fabs(s.pending.residual_ns) <= s.early_ns) {
+    const Candidate on_time = s.pending;
+    s.pending.active = false;
+    emit(s, on_time, exposure);
+    return CaptureOutcome::kExposure;
+  }
+  return edge_outcome;
+}
+
+CaptureOutcome CameraTriggerCapture::classify(const hal::EdgeEvent& edge,
+                                              hal::TriggerEvent& exposure) {
+  count_request_gap(edge);
+  LineState* found = find(edge.line);
+  if (found == nullptr) {
+    ++counters_.unconfigured_line;
+    return CaptureOutcome::kRejected;
+  }
+  LineState& s = *found;
+  count_lost_edges(s, edge);
 
   if (edge.edge != s.config.active_edge) return reject(s, TriggerRejection::kWrongEdge);
   if (s.have_active_edge && edge.t_ns <= s.last_edge_ns) {
@@ -150,80 +228,15 @@ CaptureOutcome CameraTriggerCapture::classify(const hal::EdgeEvent& edge,
   s.have_active_edge = true;
   s.last_edge_ns = edge.t_ns;
 
-  if (!s.locked) {  // the first exposure locks the schedule
-    Candidate first;
-    first.t_ns = edge.t_ns;
-    emit(s, first, exposure);
-    return CaptureOutcome::kExposure;
-  }
-
-  // An edge past the end of the open window closes it: its best edge is the
-  // exposure of that slot.
-  bool emitted = false;
-  if (s.pending.active && edge.t_ns > s.pending.window_end_ns) {
-    const Candidate closed = s.pending;
-    s.pending.active = false;
-    emit(s, closed, exposure);
-    emitted = true;
-  }
-  auto finish = [emitted](CaptureOutcome edge_outcome) {
-    return emitted ? CaptureOutcome::kExposure : edge_outcome;
-  };
-
+  if (!s.locked) return lock_schedule(s, edge, exposure);
+  const bool emitted = close_passed_window(s, edge.t_ns, exposure);
   if (static_cast<double>(edge.t_ns - s.last_exposure_ns) >
       options_.max_gap_periods * s.period_ns) {
-    ++s.counters.relocks;  // camera stopped and restarted: n = 1, new phase
-    Candidate restart;
-    restart.active = true;
-    restart.relock = true;
-    restart.t_ns = edge.t_ns;
-    restart.slot = 1;
-    restart.window_end_ns = edge.t_ns;
-    if (!emitted) {
-      emit(s, restart, exposure);
-      return CaptureOutcome::kExposure;
-    }
-    s.pending = restart;  // handed on by the next step()/flush()
-    return CaptureOutcome::kExposure;
+    return relock(s, edge, emitted, exposure);
   }
-
-  const double t = static_cast<double>(edge.t_ns);
-  const double since_ref_ns = t - s.t_ref_ns;
-  if (since_ref_ns < s.period_ns - s.tolerance_ns) {
-    return finish(reject(s, TriggerRejection::kTooSoon));
-  }
-  const std::int64_t slot = std::llround(since_ref_ns / s.period_ns);
-  const double residual_ns = t - (s.t_ref_ns + static_cast<double>(slot) * s.period_ns);
-  if (std::fabs(residual_ns) > s.tolerance_ns) {
-    return finish(reject(s, TriggerRejection::kOffSchedule));
-  }
-
-  CaptureOutcome edge_outcome = CaptureOutcome::kPending;
-  if (s.pending.active) {
-    // Same window (an edge past its end closed it above): closest wins.
-    ++s.counters.rejected[std::size_t(TriggerRejection::kSuperseded)];
-    if (std::fabs(residual_ns) < std::fabs(s.pending.residual_ns)) {
-      s.pending.t_ns = edge.t_ns;
-      s.pending.residual_ns = residual_ns;
-    } else {
-      edge_outcome = CaptureOutcome::kRejected;
-    }
-  } else {
-    s.pending.active = true;
-    s.pending.relock = false;
-    s.pending.t_ns = edge.t_ns;
-    s.pending.slot = slot;
-    s.pending.residual_ns = residual_ns;
-    s.pending.window_end_ns =
-        std::llround(s.t_ref_ns + static_cast<double>(slot) * s.period_ns + s.tolerance_ns);
-  }
-  if (!emitted && std::fabs(s.pending.residual_ns) <= s.early_ns) {
-    const Candidate on_time = s.pending;
-    s.pending.active = false;
-    emit(s, on_time, exposure);
-    return CaptureOutcome::kExposure;
-  }
-  return finish(edge_outcome);
+  // An exposure this edge closed is what the edge comes to, whatever the edge.
+  const CaptureOutcome edge_outcome = schedule_edge(s, edge, emitted, exposure);
+  return emitted ? CaptureOutcome::kExposure : edge_outcome;
 }
 
 bool CameraTriggerCapture::flush(std::int64_t now_ns, hal::TriggerEvent& exposure) {

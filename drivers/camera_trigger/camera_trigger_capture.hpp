@@ -176,6 +176,31 @@ class CameraTriggerCapture {
   static CaptureOutcome reject(LineState& s, TriggerRejection r);
   /// Hands on `c` as the next exposure of line s.
   void emit(LineState& s, const Candidate& c, hal::TriggerEvent& exposure);
+  // The steps of classify(), in its order.
+  /// Request-wide sequence: any gap is an edge the kernel dropped.
+  void count_request_gap(const hal::EdgeEvent& edge);
+  /// Per-line sequence over both polarities: gaps are lost edges.
+  static void count_lost_edges(LineState& s, const hal::EdgeEvent& edge);
+  /// The first exposure of a line locks its schedule.
+  CaptureOutcome lock_schedule(LineState& s, const hal::EdgeEvent& edge,
+                               hal::TriggerEvent& exposure);
+  /// An edge past the end of the open window closes it: its best edge is the
+  /// exposure of that slot. True if it was handed on.
+  bool close_passed_window(LineState& s, std::int64_t t_ns, hal::TriggerEvent& exposure);
+  /// An edge after more than max_gap_periods: the camera restarted, the edge
+  /// is slot 1 of a new phase (handed on now, or at the next step() when
+  /// this edge already closed a window).
+  CaptureOutcome relock(LineState& s, const hal::EdgeEvent& edge, bool emitted,
+                        hal::TriggerEvent& exposure);
+  /// The edge on the schedule: too soon or off its slot is rejected; else it
+  /// opens its slot's window or competes in the open one, and is handed on at
+  /// once within early_accept (unless this edge already closed a window).
+  CaptureOutcome schedule_edge(LineState& s, const hal::EdgeEvent& edge, bool emitted,
+                               hal::TriggerEvent& exposure);
+  /// The edge as its window's candidate: opens the window, or replaces the
+  /// pending edge if closer to the slot (kPending) or loses to it (kRejected).
+  static CaptureOutcome offer_to_window(LineState& s, std::int64_t t_ns, std::int64_t slot,
+                                        double residual_ns);
   /// The earliest end of an open window over all lines (INT64_MAX if none).
   [[nodiscard]] std::int64_t earliest_window_end_ns() const;
 

@@ -12,6 +12,14 @@
 
 namespace navbox::hal::linux_port {
 
+/// What start() asks of the kernel once the attributes are checked: SCHED_FIFO
+/// and the CPU, each dropped in best effort when refused, with why.
+struct RtStartGrant {
+  bool fifo = false;
+  bool cpu = false;
+  char notes[160] = {};  ///< the downgrades, "; "-separated
+};
+
 namespace {
 
 constexpr int kMaxFifoPriority = 99;
@@ -32,6 +40,102 @@ void append_raw(char (&message)[160], const char* text) {
 void append(char (&message)[160], const char* text) {
   if (message[0] != '\0') append_raw(message, "; ");
   append_raw(message, text);
+}
+
+/// A priority outside 0..99: a failure (strict) or SCHED_OTHER (best effort).
+Status check_priority(const RtThreadAttributes& attrs, bool strict, RtStartReport& report,
+                      RtStartGrant& grant) {
+  grant.fifo = attrs.priority != 0;
+  if (attrs.priority >= 0 && attrs.priority <= kMaxFifoPriority) return Status::success();
+  std::snprintf(report.message, sizeof report.message,
+                "priority %d out of range: 0 (SCHED_OTHER) or 1..99 (SCHED_FIFO)", attrs.priority);
+  if (strict)
+    return Status::failure(
+        Errc::kInvalidArgument,
+        "rt thread start: priority must be 0 (SCHED_OTHER) or 1..99 (SCHED_FIFO)");
+  grant.fifo = false;
+  append(grant.notes, report.message);
+  return Status::success();
+}
+
+/// A CPU that is not online, or outside this process's cpuset (where
+/// pthread_create would fail with a bare EINVAL): a failure (strict) or no
+/// affinity (best effort).
+Status check_cpu(const RtThreadAttributes& attrs, bool strict, RtStartReport& report,
+                 RtStartGrant& grant) {
+  const int cpus = online_cpu_count();
+  grant.cpu = attrs.cpu >= 0;
+  if (attrs.cpu < -1 || attrs.cpu >= cpus) {
+    std::snprintf(report.message, sizeof report.message,
+                  "cpu %d is not online (%d CPUs: 0..%d, or -1 for no affinity)", attrs.cpu, cpus,
+                  cpus - 1);
+    if (strict)
+      return Status::failure(Errc::kInvalidArgument,
+                             "rt thread start: cpu is not an online CPU (fix the board file)");
+    grant.cpu = false;
+    append(grant.notes, report.message);
+  }
+  if (!grant.cpu) return Status::success();
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0 &&
+      !CPU_ISSET(static_cast<std::size_t>(attrs.cpu), &allowed)) {
+    std::snprintf(report.message, sizeof report.message,
+                  "cpu %d is online but outside this process's cpuset (see taskset -p / cgroup "
+                  "cpuset)",
+                  attrs.cpu);
+    if (strict)
+      return Status::failure(Errc::kPermission,
+                             "rt thread start: cpu outside this process's cpuset");
+    grant.cpu = false;
+    append(grant.notes, report.message);
+  }
+  return Status::success();
+}
+
+/// pthread attributes of one creation attempt: the mapped stack, explicit
+/// scheduling (never inherited), the policy and priority granted, the CPU.
+void set_thread_attributes(pthread_attr_t& pattr, const RtThreadAttributes& attrs,
+                           const RtStartGrant& grant, void* stack_base, std::size_t stack) {
+  pthread_attr_setstack(&pattr, stack_base, stack);
+  pthread_attr_setinheritsched(&pattr, PTHREAD_EXPLICIT_SCHED);
+  sched_param param{};
+  param.sched_priority = grant.fifo ? attrs.priority : 0;
+  pthread_attr_setschedpolicy(&pattr, grant.fifo ? SCHED_FIFO : SCHED_OTHER);
+  pthread_attr_setschedparam(&pattr, &param);
+  if (grant.cpu) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(static_cast<std::size_t>(attrs.cpu), &set);
+    pthread_attr_setaffinity_np(&pattr, sizeof set, &set);
+  }
+}
+
+/// The report of a started thread: "name: policy, CPU, stack" and the
+/// downgrades, if any.
+void write_start_summary(const char* name, const RtThreadAttributes& attrs, const RtStartGrant& grant,
+                         std::size_t stack, RtStartReport& report) {
+  report.fifo_granted = grant.fifo;
+  report.affinity_granted = grant.cpu;
+  char summary[96] = {};
+  if (grant.fifo)
+    std::snprintf(summary, sizeof summary, "%.15s: SCHED_FIFO %d, ", name, attrs.priority);
+  else
+    std::snprintf(summary, sizeof summary, "%.15s: SCHED_OTHER, ", name);
+  if (grant.cpu)
+    std::snprintf(summary + std::strlen(summary), sizeof summary - std::strlen(summary),
+                  "CPU %d, stack %zu B", attrs.cpu, stack);
+  else
+    std::snprintf(summary + std::strlen(summary), sizeof summary - std::strlen(summary),
+                  "unpinned, stack %zu B", stack);
+  report.message[0] = '\0';
+  append_raw(report.message, summary);
+  if (report.stack_prefaulted) append_raw(report.message, " prefaulted");
+  if (grant.notes[0] != '\0') {
+    append_raw(report.message, " (downgraded: ");
+    append_raw(report.message, grant.notes);
+    append_raw(report.message, ")");
+  }
 }
 
 }  // namespace
@@ -60,62 +164,10 @@ void* PosixRtThread::entry(void* self) {
   return nullptr;
 }
 
-Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, void (*body)(void*),
-                            void* arg, RtStartReport& report) {
-  report = RtStartReport{};
-  if (joinable_)
-    return Status::failure(Errc::kInvalidArgument,
-                           "rt thread start: already started (join() first)");
-  if (body == nullptr) return Status::failure(Errc::kInvalidArgument, "rt thread start: no body");
-  const bool strict = policy == RtPolicy::kStrict;
-  char notes[160] = {};
-
-  bool want_fifo = attrs.priority != 0;
-  if (attrs.priority < 0 || attrs.priority > kMaxFifoPriority) {
-    std::snprintf(report.message, sizeof report.message,
-                  "priority %d out of range: 0 (SCHED_OTHER) or 1..99 (SCHED_FIFO)",
-                  attrs.priority);
-    if (strict)
-      return Status::failure(
-          Errc::kInvalidArgument,
-          "rt thread start: priority must be 0 (SCHED_OTHER) or 1..99 (SCHED_FIFO)");
-    want_fifo = false;
-    append(notes, report.message);
-  }
-  const int cpus = online_cpu_count();
-  bool want_cpu = attrs.cpu >= 0;
-  if (attrs.cpu < -1 || attrs.cpu >= cpus) {
-    std::snprintf(report.message, sizeof report.message,
-                  "cpu %d is not online (%d CPUs: 0..%d, or -1 for no affinity)", attrs.cpu, cpus,
-                  cpus - 1);
-    if (strict)
-      return Status::failure(Errc::kInvalidArgument,
-                             "rt thread start: cpu is not an online CPU (fix the board file)");
-    want_cpu = false;
-    append(notes, report.message);
-  }
-  if (want_cpu) {
-    // A CPU outside this process's cpuset would make pthread_create fail with
-    // a bare EINVAL; say why instead.
-    cpu_set_t allowed;
-    CPU_ZERO(&allowed);
-    if (::sched_getaffinity(0, sizeof allowed, &allowed) == 0 &&
-        !CPU_ISSET(static_cast<std::size_t>(attrs.cpu), &allowed)) {
-      std::snprintf(report.message, sizeof report.message,
-                    "cpu %d is online but outside this process's cpuset (see taskset -p / cgroup "
-                    "cpuset)",
-                    attrs.cpu);
-      if (strict)
-        return Status::failure(Errc::kPermission,
-                               "rt thread start: cpu outside this process's cpuset");
-      want_cpu = false;
-      append(notes, report.message);
-    }
-  }
-
-  // Stack: a guard page below, then the stack, mapped here and prefaulted.
+Status PosixRtThread::map_stack(const RtThreadAttributes& attrs, RtStartReport& report,
+                                unsigned char*& stack_base, std::size_t& stack) {
   const std::size_t page = page_bytes();
-  std::size_t stack = std::max<std::size_t>(attrs.stack_bytes, PTHREAD_STACK_MIN);
+  stack = std::max<std::size_t>(attrs.stack_bytes, PTHREAD_STACK_MIN);
   stack = (stack + page - 1) / page * page;
   mapping_bytes_ = stack + page;
   mapping_ = ::mmap(nullptr, mapping_bytes_, PROT_READ | PROT_WRITE,
@@ -126,7 +178,7 @@ Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, vo
                   std::strerror(errno));
     return Status::failure(Errc::kIo, "rt thread start: stack mmap failed", errno);
   }
-  auto* stack_base = static_cast<unsigned char*>(mapping_) + page;
+  stack_base = static_cast<unsigned char*>(mapping_) + page;
   if (::mprotect(mapping_, page, PROT_NONE) < 0) {
     const int err = errno;
     release_stack();
@@ -137,39 +189,30 @@ Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, vo
       static_cast<volatile unsigned char*>(stack_base)[off - 1] = 0;
     report.stack_prefaulted = true;
   }
+  return Status::success();
+}
 
-  body_ = body;
-  arg_ = arg;
-  std::snprintf(name_, sizeof name_, "%.15s", attrs.name != nullptr ? attrs.name : "rt");
+Status PosixRtThread::create_thread(const RtThreadAttributes& attrs, bool strict,
+                                    unsigned char* stack_base, std::size_t stack,
+                                    RtStartReport& report, RtStartGrant& grant) {
   for (;;) {
     pthread_attr_t pattr;
     pthread_attr_init(&pattr);
-    pthread_attr_setstack(&pattr, stack_base, stack);
-    pthread_attr_setinheritsched(&pattr, PTHREAD_EXPLICIT_SCHED);
-    sched_param param{};
-    param.sched_priority = want_fifo ? attrs.priority : 0;
-    pthread_attr_setschedpolicy(&pattr, want_fifo ? SCHED_FIFO : SCHED_OTHER);
-    pthread_attr_setschedparam(&pattr, &param);
-    if (want_cpu) {
-      cpu_set_t set;
-      CPU_ZERO(&set);
-      CPU_SET(static_cast<std::size_t>(attrs.cpu), &set);
-      pthread_attr_setaffinity_np(&pattr, sizeof set, &set);
-    }
+    set_thread_attributes(pattr, attrs, grant, stack_base, stack);
     running_.store(true, std::memory_order_release);
     const int rc = pthread_create(&thread_, &pattr, &PosixRtThread::entry, this);
     pthread_attr_destroy(&pattr);
-    if (rc == 0) break;
+    if (rc == 0) return Status::success();
     running_.store(false, std::memory_order_release);
 
-    if (rc == EPERM && want_fifo) {
+    if (rc == EPERM && grant.fifo) {
       std::snprintf(report.message, sizeof report.message,
                     "SCHED_FIFO %d refused (EPERM): raise RLIMIT_RTPRIO (ulimit -r) or grant "
                     "CAP_SYS_NICE",
                     attrs.priority);
       if (!strict) {
-        want_fifo = false;
-        append(notes, "SCHED_FIFO refused (EPERM), running SCHED_OTHER");
+        grant.fifo = false;
+        append(grant.notes, "SCHED_FIFO refused (EPERM), running SCHED_OTHER");
         continue;
       }
       release_stack();
@@ -185,29 +228,31 @@ Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, vo
     return Status::failure(rc == EAGAIN ? Errc::kIo : Errc::kInvalidArgument,
                            "rt thread start: pthread_create failed", rc);
   }
-  joinable_ = true;
+}
 
-  report.fifo_granted = want_fifo;
-  report.affinity_granted = want_cpu;
-  char summary[96] = {};
-  if (want_fifo)
-    std::snprintf(summary, sizeof summary, "%.15s: SCHED_FIFO %d, ", name_, attrs.priority);
-  else
-    std::snprintf(summary, sizeof summary, "%.15s: SCHED_OTHER, ", name_);
-  if (want_cpu)
-    std::snprintf(summary + std::strlen(summary), sizeof summary - std::strlen(summary),
-                  "CPU %d, stack %zu B", attrs.cpu, stack);
-  else
-    std::snprintf(summary + std::strlen(summary), sizeof summary - std::strlen(summary),
-                  "unpinned, stack %zu B", stack);
-  report.message[0] = '\0';
-  append_raw(report.message, summary);
-  if (report.stack_prefaulted) append_raw(report.message, " prefaulted");
-  if (notes[0] != '\0') {
-    append_raw(report.message, " (downgraded: ");
-    append_raw(report.message, notes);
-    append_raw(report.message, ")");
-  }
+Status PosixRtThread::start(const RtThreadAttributes& attrs, RtPolicy policy, void (*body)(void*),
+                            void* arg, RtStartReport& report) {
+  report = RtStartReport{};
+  if (joinable_)
+    return Status::failure(Errc::kInvalidArgument,
+                           "rt thread start: already started (join() first)");
+  if (body == nullptr) return Status::failure(Errc::kInvalidArgument, "rt thread start: no body");
+  const bool strict = policy == RtPolicy::kStrict;
+  RtStartGrant grant;
+  Status s = check_priority(attrs, strict, report, grant);
+  if (s) s = check_cpu(attrs, strict, report, grant);
+  if (!s) return s;
+  unsigned char* stack_base = nullptr;
+  std::size_t stack = 0;
+  s = map_stack(attrs, report, stack_base, stack);
+  if (!s) return s;
+  body_ = body;
+  arg_ = arg;
+  std::snprintf(name_, sizeof name_, "%.15s", attrs.name != nullptr ? attrs.name : "rt");
+  s = create_thread(attrs, strict, stack_base, stack, report, grant);
+  if (!s) return s;
+  joinable_ = true;
+  write_start_summary(name_, attrs, grant, stack, report);
   return Status::success();
 }
 

@@ -21,6 +21,8 @@ struct RtStartReport {
   char message[160] = {};
 };
 
+struct RtStartGrant;  ///< what start() asks of the kernel (posix_rt_thread.cpp)
+
 class PosixRtThread {
  public:
   PosixRtThread() = default;
@@ -41,6 +43,14 @@ class PosixRtThread {
 
  private:
   static void* entry(void* self);
+  /// Maps the guard page and the stack (size rounded up to pages, at least
+  /// PTHREAD_STACK_MIN) and prefaults the stack if asked.
+  Status map_stack(const RtThreadAttributes& attrs, RtStartReport& report,
+                   unsigned char*& stack_base, std::size_t& stack);
+  /// pthread_create on the mapped stack; best effort retries without
+  /// SCHED_FIFO when it is refused (EPERM). Releases the stack on failure.
+  Status create_thread(const RtThreadAttributes& attrs, bool strict, unsigned char* stack_base,
+                       std::size_t stack, RtStartReport& report, RtStartGrant& grant);
   void release_stack();
 
   pthread_t thread_{};

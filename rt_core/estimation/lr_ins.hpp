@@ -255,6 +255,41 @@ class LrIns {
   bool trigger_pending(std::uint32_t line, std::uint64_t seq) const;
   Result enqueue(const Measurement& m);
 
+  /// What a cycle decided and took before its prediction is written.
+  struct CyclePlan {
+    std::array<bool, kMaxSlots> keep{};  ///< slots that survive the prediction
+    int accepted_triggers = 0;           ///< due triggers that get a clone
+    bool pose_clone = false;             ///< also the clone a switch into the pose goes into
+    bool augmenting = false;             ///< a PRF is augmented
+    bool switching = false;              ///< a reference switch is composed in
+    int taps = 0;                        ///< clones taken in the interval
+    std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
+    std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
+    /// The slots the prediction computes (taps, augmented PRF).
+    [[nodiscard]] int lead_slots() const { return taps + (augmenting ? 1 : 0); }
+    /// The rows it computes: main state and lead slots; the others are copies.
+    [[nodiscard]] int computed_rows() const { return kMainSize + kSlotSize * lead_slots(); }
+  };
+  /// Where the slots go in a switched prediction (lr_ins_switch.hpp).
+  struct SwitchLayout {
+    std::optional<SwitchTransform<double>> transform;  ///< set when the switch is composed
+    std::array<int, kMaxSlots> order{};                ///< new slot k is next[order[k]]
+    int kept = 0;                                      ///< slots after the switch
+    int reference_out = -1;                            ///< the PRF target's new slot
+  };
+
+  // The cycle (lr_ins_prediction.hpp).
+  void plan_cycle(CyclePlan& plan);
+  typename Cov::Prediction& reset_prediction(const CyclePlan& plan);
+  bool write_interval_rows(typename Cov::Prediction& pr, const CyclePlan& plan, std::int64_t t_start_ns);
+  Slot<double> write_augmentation_rows(typename Cov::Prediction& pr, int taps);
+  void write_survivor_copies(typename Cov::Prediction& pr, const CyclePlan& plan);
+  int order_next_slots(const CyclePlan& plan, const Slot<double>& prf,
+                       std::array<Slot<double>, kMaxSlots>& next) const;
+  void adopt_predicted_slots(const CyclePlan& plan, const std::array<Slot<double>, kMaxSlots>& next, int count,
+                             const SwitchLayout& layout);
+  void run_updates();
+
   // Prediction (lr_ins_prediction.hpp).
   void plan_slots(int triggers_due, bool augmenting, bool& pose_clone, std::array<bool, kMaxSlots>& keep,
                   int& accepted_triggers);
@@ -268,6 +303,8 @@ class LrIns {
                          const std::array<int, kMaxSlots>& order, int count, int switch_slot);
   void add_staged_row(int final_row, S coefficient, int staged_row);
   void apply_switch_to_direct_states(const SwitchTransform<double>& t);
+  void compose_switch(const std::array<Slot<double>, kMaxSlots>& next, int count, int lead, SwitchLayout& layout);
+  void finish_switch(const SwitchTransform<double>& transform, int reference_out);
 
   // Updates (lr_ins_updates.hpp).
   Outcome process(const Measurement& m);

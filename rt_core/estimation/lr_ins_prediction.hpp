@@ -166,48 +166,54 @@ void LrIns<S, Cov>::fail_prediction() {
   switch_.reset();
 }
 
+/// Which slots survive, how many due triggers get a clone, and whether this
+/// cycle augments a PRF or composes a reference switch.
+/// Bounded work per cycle: a PRF augmentation never shares a prediction with
+/// a reference switch. It waits one cycle (its clone held, its observation
+/// relative to the clone, so the new frame changes nothing in it); one that
+/// has waited goes first and the next switch waits a cycle instead, so
+/// neither starves. The worst cycle is a switch with a trigger and the
+/// updates, not also an augmentation with a PRF drop (tests/wcet).
 template <typename S, typename Cov>
-void LrIns<S, Cov>::cycle() {
-  if (!initialized_) return;
+void LrIns<S, Cov>::plan_cycle(CyclePlan& plan) {
   int triggers_due = 0;
   for (std::size_t i = 0; i < triggers_.size(); ++i) triggers_due += triggers_.at(i).t_ns <= t_imu_ns_;
-  std::array<bool, kMaxSlots> keep{};
-  int accepted = 0;
-  bool pose_clone = switch_ && switch_->wants_pose_clone();
-  // Bounded work per cycle: a PRF augmentation never shares a prediction with
-  // a reference switch. It waits one cycle (its clone held, its observation
-  // relative to the clone, so the new frame changes nothing in it); one that
-  // has waited goes first and the next switch waits a cycle instead, so
-  // neither starves. The worst cycle is a switch with a trigger and the
-  // updates, not also an augmentation with a PRF drop (tests/wcet).
+  plan.pose_clone = switch_ && switch_->wants_pose_clone();
   const bool switch_ready = switch_ && switch_->ready();
-  const bool augmenting = augmentation_ && (!switch_ready || augmentation_->waited);
-  const bool switching = switch_ready && !augmenting;
-  plan_slots(triggers_due, augmenting, pose_clone, keep, accepted);
-  std::array<SlotPose<double>, kMaxClonesPerCycle> tap_pose{};
-  std::array<TriggerEvent, kMaxClonesPerCycle> tap_trigger{};
-  interval_.reset();
-  const std::int64_t t_start_ns = imu_steps_.empty() ? t_imu_ns_ : imu_steps_.at(0).t0_ns;
-  const int taps = replay_imu_steps(accepted, pose_clone, tap_pose, tap_trigger);
-  const int aug = augmenting ? 1 : 0;
+  plan.augmenting = augmentation_ && (!switch_ready || augmentation_->waited);
+  plan.switching = switch_ready && !plan.augmenting;
+  plan_slots(triggers_due, plan.augmenting, plan.pose_clone, plan.keep, plan.accepted_triggers);
+}
+
+/// Resets the prediction this cycle writes (the staged one before a switch)
+/// to its sizes: the computed rows (main state, taps, augmented PRF), then
+/// the surviving slots as copies; noise of the interval and the augmentation.
+template <typename S, typename Cov>
+typename Cov::Prediction& LrIns<S, Cov>::reset_prediction(const CyclePlan& plan) {
+  const int aug = plan.augmenting ? 1 : 0;
   int survivors = 0;
-  for (int i = 0; i < slot_count_; ++i) survivors += keep[std::size_t(i)];
-
+  for (int i = 0; i < slot_count_; ++i) survivors += plan.keep[std::size_t(i)];
   const int n = cov_.size();
-  const int computed = kMainSize + kSlotSize * (taps + aug);
+  const int computed = plan.computed_rows();
   const int new_size = computed + kSlotSize * survivors;
-  const int joint = interval_.joint_size();
-  const int noise = joint + kSlotSize * aug;
-  auto& pr = switching ? staged_ : cov_.prediction();
+  const int noise = interval_.joint_size() + kSlotSize * aug;
+  auto& pr = plan.switching ? staged_ : cov_.prediction();
   pr.reset(n, new_size, computed, noise);
+  return pr;
+}
 
+/// Phi~ and G~ Q~ of the interval: the transition rows of the main state and
+/// the taps, and the UD factor of the joint noise as G~ (its U) and Q~ (its
+/// D). False if the joint noise has no UD factor.
+template <typename S, typename Cov>
+bool LrIns<S, Cov>::write_interval_rows(typename Cov::Prediction& pr, const CyclePlan& plan,
+                                        std::int64_t t_start_ns) {
+  const int joint = interval_.joint_size();
+  const int taps = plan.taps;
   interval_.joint_noise(joint_noise_);
   auto jn = joint_noise_.topLeftCorner(joint, joint);
   jn = (S(0.5) * (jn + jn.transpose())).eval();
-  if (!math::ud_factorize(jn, joint, joint_u_, joint_d_)) {
-    fail_prediction();
-    return;
-  }
+  if (!math::ud_factorize(jn, joint, joint_u_, joint_d_)) return false;
   for (int i = 0; i < kMainSize; ++i) {
     pr.phi.row(i).head(kMainSize) = interval_.phi().row(i);
     pr.g.row(i).head(joint) = joint_u_.row(i).head(joint);
@@ -222,105 +228,94 @@ void LrIns<S, Cov>::cycle() {
     }
   }
   pr.q.head(joint) = joint_d_.head(joint);
-  if (options_.first_estimate_jacobians) linearize_at_prior(pr, taps, tap_trigger, t_start_ns);
-  dp_since_prediction_m_.setZero();
-  dv_since_prediction_mps_.setZero();
-  Slot<double> aug_slot;
-  if (augmenting) {
-    const Slot<double>& z = slots_[std::size_t(augmentation_->clone_slot)];
-    const PrfObservation& obs = augmentation_->observation;
-    const PrfAugmentation<double> a =
-        prf_augmentation<double>(z.pose, extrinsics_, obs.p_cam_prf, obs.q_cam_prf);
-    const Mat6<double> l = obs.covariance.llt().matrixL();
-    const Mat6<S> tl = (a.t * l).template cast<S>();
-    const int base = kMainSize + kSlotSize * taps;
-    for (int r = 0; r < kSlotSize; ++r) {
-      pr.phi.row(base + r).segment(slot_index(augmentation_->clone_slot), kSlotSize) = a.a.row(r).template cast<S>();
-      pr.g.row(base + r).segment(joint, kSlotSize) = tl.row(r);
-    }
-    pr.q.segment(joint, kSlotSize).setOnes();
-    aug_slot.kind = SlotKind::kPrf;
-    aug_slot.line = obs.line;
-    aug_slot.seq = obs.seq;
-    aug_slot.t_ns = z.t_ns;
-    aug_slot.landmark = obs.landmark;
-    aug_slot.pose = a.prf;
-    aug_slot.p_first_nav_m = z.p_first_nav_m + (a.prf.p_nav_m - z.pose.p_nav_m);  // + the lever arm
+  if (options_.first_estimate_jacobians) linearize_at_prior(pr, taps, plan.tap_trigger, t_start_ns);
+  return true;
+}
+
+/// The rows of the augmented PRF (after the taps): its pose from the clone it
+/// was observed from and the observation, with the observation's noise as
+/// unit-weight noise columns after the interval's. Returns the PRF's slot.
+template <typename S, typename Cov>
+Slot<double> LrIns<S, Cov>::write_augmentation_rows(typename Cov::Prediction& pr, int taps) {
+  const int joint = interval_.joint_size();
+  const Slot<double>& z = slots_[std::size_t(augmentation_->clone_slot)];
+  const PrfObservation& obs = augmentation_->observation;
+  const PrfAugmentation<double> a =
+      prf_augmentation<double>(z.pose, extrinsics_, obs.p_cam_prf, obs.q_cam_prf);
+  const Mat6<double> l = obs.covariance.llt().matrixL();
+  const Mat6<S> tl = (a.t * l).template cast<S>();
+  const int base = kMainSize + kSlotSize * taps;
+  for (int r = 0; r < kSlotSize; ++r) {
+    pr.phi.row(base + r).segment(slot_index(augmentation_->clone_slot), kSlotSize) =
+        a.a.row(r).template cast<S>();
+    pr.g.row(base + r).segment(joint, kSlotSize) = tl.row(r);
   }
+  pr.q.segment(joint, kSlotSize).setOnes();
+  Slot<double> prf;
+  prf.kind = SlotKind::kPrf;
+  prf.line = obs.line;
+  prf.seq = obs.seq;
+  prf.t_ns = z.t_ns;
+  prf.landmark = obs.landmark;
+  prf.pose = a.prf;
+  prf.p_first_nav_m = z.p_first_nav_m + (a.prf.p_nav_m - z.pose.p_nav_m);  // + the lever arm
+  return prf;
+}
+
+/// The surviving slots' rows are copies of their old states, after the
+/// computed rows, in slot order.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::write_survivor_copies(typename Cov::Prediction& pr, const CyclePlan& plan) {
+  const int computed = plan.computed_rows();
   int row = computed;
   for (int i = 0; i < slot_count_; ++i) {
-    if (!keep[std::size_t(i)]) continue;
+    if (!plan.keep[std::size_t(i)]) continue;
     for (int a = 0; a < kSlotSize; ++a) pr.copy_from[std::size_t(row - computed + a)] = slot_index(i) + a;
     row += kSlotSize;
   }
+}
 
-  // New slot order: taps (newest first), augmented PRF, survivors (the order of the rows).
-  std::array<Slot<double>, kMaxSlots> next{};
+/// The slots after the prediction, in the order of its rows: taps (newest
+/// first), augmented PRF, survivors. Returns their number.
+template <typename S, typename Cov>
+int LrIns<S, Cov>::order_next_slots(const CyclePlan& plan, const Slot<double>& prf,
+                                    std::array<Slot<double>, kMaxSlots>& next) const {
   int count = 0;
-  for (int j = taps - 1; j >= 0; --j) {
+  for (int j = plan.taps - 1; j >= 0; --j) {
     Slot<double>& s = next[std::size_t(count++)];
     s.kind = SlotKind::kClone;
-    s.line = tap_trigger[std::size_t(j)].line;
-    s.seq = tap_trigger[std::size_t(j)].seq;
-    s.t_ns = tap_trigger[std::size_t(j)].t_ns;
-    s.pose = tap_pose[std::size_t(j)];
+    s.line = plan.tap_trigger[std::size_t(j)].line;
+    s.seq = plan.tap_trigger[std::size_t(j)].seq;
+    s.t_ns = plan.tap_trigger[std::size_t(j)].t_ns;
+    s.pose = plan.tap_pose[std::size_t(j)];
     s.p_first_nav_m = s.pose.p_nav_m;
   }
-  if (augmenting) next[std::size_t(count++)] = aug_slot;
+  if (plan.augmenting) next[std::size_t(count++)] = prf;
   for (int i = 0; i < slot_count_; ++i) {
-    if (keep[std::size_t(i)]) next[std::size_t(count++)] = slots_[std::size_t(i)];
+    if (plan.keep[std::size_t(i)]) next[std::size_t(count++)] = slots_[std::size_t(i)];
   }
+  return count;
+}
 
-  std::optional<SwitchTransform<double>> transform;
-  int switch_slot = -1;
-  // The slots after a switch, as indices into next: a PRF target stays, right
-  // after the slots this prediction computes (taps, augmentation), so that its
-  // rows are triangularized with theirs and the poses re-expressed above it
-  // keep their unmixable triples; a pose-clone target goes.
-  std::array<int, kMaxSlots> order{};
-  int kept = 0;
-  int reference_out = -1;
-  SlotPose<double> ref{};
-  if (switching) {
-    for (int i = 0; i < count; ++i) {
-      if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
-    }
-    if (switch_slot < 0) {
-      rejections_.add(Rejection::kUnknownPrf);
-      switch_.reset();
-      // Fall back to the prediction without switch: move the staged rows over.
-      cov_.prediction() = staged_;
-    } else {
-      ref = next[std::size_t(switch_slot)].pose;
-      const int lead = taps + aug;
-      for (int i = 0; i < lead; ++i) {
-        if (i != switch_slot) order[std::size_t(kept++)] = i;
-      }
-      if (switch_->into_prf) {
-        reference_out = kept;
-        order[std::size_t(kept++)] = switch_slot;
-      }
-      for (int i = lead; i < count; ++i) {
-        if (i != switch_slot) order[std::size_t(kept++)] = i;
-      }
-      transform = switch_transform<double>(ref, switch_->rotation, g_nav_);
-      build_switch_rows(*transform, next, order, kept, switch_slot);
-    }
-  }
-  if (!cov_.predict()) {
-    fail_prediction();
-    return;
-  }
+/// After a successful prediction: its counters, the augmentation and the
+/// pose clone done, the slots of `next` (in the switch's order when it
+/// switched) taken over, a waiting augmentation's clone found again.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::adopt_predicted_slots(const CyclePlan& plan,
+                                          const std::array<Slot<double>, kMaxSlots>& next,
+                                          int count, const SwitchLayout& layout) {
   ++counters_.predictions;
-  counters_.clones_taken += std::uint64_t(taps - (pose_clone ? 1 : 0));
-  if (augmenting) {
+  counters_.clones_taken += std::uint64_t(plan.taps - (plan.pose_clone ? 1 : 0));
+  if (plan.augmenting) {
     ++counters_.prfs_augmented;
     augmentation_.reset();
   }
-  if (pose_clone) switch_->reference_cloned = true;  // the switch is ready for the next cycle
-  if (transform) {
-    for (int k = 0; k < kept; ++k) slots_[std::size_t(k)] = next[std::size_t(order[std::size_t(k)])];
-    slot_count_ = kept;
+  if (plan.pose_clone) switch_->reference_cloned = true;  // the switch is ready for the next cycle
+  if (layout.transform) {
+    for (int k = 0; k < layout.kept; ++k) {
+      slots_[std::size_t(k)] = next[std::size_t(layout.order[std::size_t(k)])];
+    }
+    slot_count_ = layout.kept;
   } else {
     slots_ = next;
     slot_count_ = count;
@@ -337,42 +332,39 @@ void LrIns<S, Cov>::cycle() {
       rejections_.add(Rejection::kExpiredTrigger);
     }
   }
-  if (transform) {
-    apply_switch_to_direct_states(*transform);
-    ++frame_id_;
-    ++counters_.switches;
-    SwitchEvent e;
-    e.t_ns = t_imu_ns_;
-    e.frame_id = frame_id_;
-    e.into_prf = switch_->into_prf;
-    e.landmark = switch_->landmark;
-    e.rotation = switch_->rotation;
-    e.p_ref_nav_m = transform->p_ref_nav_m.template cast<double>();
-    e.r_apply = transform->r_apply.template cast<double>();
-    switch_event_ = e;
-    reference_landmark_.reset();
-    if (reference_out >= 0) {
-      reference_landmark_ = switch_->landmark;
-      // Its position is exact (zero) from now on: the first estimate is the estimate.
-      Slot<double>& r = slots_[std::size_t(reference_out)];
-      r.p_first_nav_m = r.pose.p_nav_m;
-    }
-    switch_.reset();
-  }
+}
 
-  if (options_.gravity_enabled && ++cycles_since_gravity_ >= options_.gravity_every_cycles) {
-    gravity_update();
-    cycles_since_gravity_ = 0;
+/// One filter cycle: plan, replay the interval, write the generalized
+/// prediction (Paper 4 eqs. 5-9; with a switch, eqs. 19-20), predict, take
+/// the new slots over, then the gravity and queued measurement updates.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::cycle() {
+  if (!initialized_) return;
+  CyclePlan plan;
+  plan_cycle(plan);
+  interval_.reset();
+  const std::int64_t t_start_ns = imu_steps_.empty() ? t_imu_ns_ : imu_steps_.at(0).t0_ns;
+  plan.taps = replay_imu_steps(plan.accepted_triggers, plan.pose_clone, plan.tap_pose, plan.tap_trigger);
+  auto& pr = reset_prediction(plan);
+  if (!write_interval_rows(pr, plan, t_start_ns)) {
+    fail_prediction();
+    return;
   }
-  int applied = 0;
-  const std::size_t queued = queue_.size();
-  for (std::size_t k = 0; k < queued && applied < options_.max_updates_per_cycle; ++k) {
-    const Measurement m = queue_.front();
-    queue_.pop();
-    const Outcome o = process(m);
-    if (o == Outcome::kWait) queue_.push(m);
-    applied += o == Outcome::kApplied;
+  dp_since_prediction_m_.setZero();
+  dv_since_prediction_mps_.setZero();
+  const Slot<double> prf = plan.augmenting ? write_augmentation_rows(pr, plan.taps) : Slot<double>{};
+  write_survivor_copies(pr, plan);
+  std::array<Slot<double>, kMaxSlots> next{};
+  const int count = order_next_slots(plan, prf, next);
+  SwitchLayout layout;
+  if (plan.switching) compose_switch(next, count, plan.lead_slots(), layout);
+  if (!cov_.predict()) {
+    fail_prediction();
+    return;
   }
+  adopt_predicted_slots(plan, next, count, layout);
+  if (layout.transform) finish_switch(*layout.transform, layout.reference_out);
+  run_updates();
 }
 
 }  // namespace navbox::estimation

@@ -89,4 +89,67 @@ void LrIns<S, Cov>::apply_switch_to_direct_states(const SwitchTransform<double>&
   f_nav_sum_ = t.vector(f_nav_sum_);  // gravity pseudo-measurement data of the old frame
 }
 
+/// The slots after a switch, as indices into next (lead: the slots this
+/// prediction computes, taps and augmentation): a PRF target stays, right
+/// after the lead slots, so that its rows are triangularized with theirs and
+/// the poses re-expressed above it keep their unmixable triples; a pose-clone
+/// target goes. Then the switch rows composed onto the staged prediction. A
+/// target that is not among the slots refuses the switch: the staged
+/// prediction is the prediction.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::compose_switch(const std::array<Slot<double>, kMaxSlots>& next, int count,
+                                   int lead, SwitchLayout& layout) {
+  int switch_slot = -1;
+  for (int i = 0; i < count; ++i) {
+    if (is_switch_target(next[std::size_t(i)])) switch_slot = i;
+  }
+  if (switch_slot < 0) {
+    rejections_.add(Rejection::kUnknownPrf);
+    switch_.reset();
+    // Fall back to the prediction without switch: move the staged rows over.
+    cov_.prediction() = staged_;
+    return;
+  }
+  const SlotPose<double> ref = next[std::size_t(switch_slot)].pose;
+  for (int i = 0; i < lead; ++i) {
+    if (i != switch_slot) layout.order[std::size_t(layout.kept++)] = i;
+  }
+  if (switch_->into_prf) {
+    layout.reference_out = layout.kept;
+    layout.order[std::size_t(layout.kept++)] = switch_slot;
+  }
+  for (int i = lead; i < count; ++i) {
+    if (i != switch_slot) layout.order[std::size_t(layout.kept++)] = i;
+  }
+  layout.transform = switch_transform<double>(ref, switch_->rotation, g_nav_);
+  build_switch_rows(*layout.transform, next, layout.order, layout.kept, switch_slot);
+}
+
+/// After the switched prediction: the direct states in the new frame, the
+/// switch event, and the frame's landmark (its slot at reference_out, -1 for
+/// a switch into the pose) whose position is exact from now on.
+template <typename S, typename Cov>
+void LrIns<S, Cov>::finish_switch(const SwitchTransform<double>& transform, int reference_out) {
+  apply_switch_to_direct_states(transform);
+  ++frame_id_;
+  ++counters_.switches;
+  SwitchEvent e;
+  e.t_ns = t_imu_ns_;
+  e.frame_id = frame_id_;
+  e.into_prf = switch_->into_prf;
+  e.landmark = switch_->landmark;
+  e.rotation = switch_->rotation;
+  e.p_ref_nav_m = transform.p_ref_nav_m.template cast<double>();
+  e.r_apply = transform.r_apply.template cast<double>();
+  switch_event_ = e;
+  reference_landmark_.reset();
+  if (reference_out >= 0) {
+    reference_landmark_ = switch_->landmark;
+    // Its position is exact (zero) from now on: the first estimate is the estimate.
+    Slot<double>& r = slots_[std::size_t(reference_out)];
+    r.p_first_nav_m = r.pose.p_nav_m;
+  }
+  switch_.reset();
+}
+
 }  // namespace navbox::estimation

@@ -174,4 +174,24 @@ void LrIns<S, Cov>::gravity_update() {
   }
 }
 
+/// The updates of a cycle: the gravity pseudo-measurement every
+/// gravity_every_cycles, then at most max_updates_per_cycle queued
+/// measurements in order (one that must wait goes back to the queue's end).
+template <typename S, typename Cov>
+void LrIns<S, Cov>::run_updates() {
+  if (options_.gravity_enabled && ++cycles_since_gravity_ >= options_.gravity_every_cycles) {
+    gravity_update();
+    cycles_since_gravity_ = 0;
+  }
+  int applied = 0;
+  const std::size_t queued = queue_.size();
+  for (std::size_t k = 0; k < queued && applied < options_.max_updates_per_cycle; ++k) {
+    const Measurement m = queue_.front();
+    queue_.pop();
+    const Outcome o = process(m);
+    if (o == Outcome::kWait) queue_.push(m);
+    applied += o == Outcome::kApplied;
+  }
+}
+
 }  // namespace navbox::estimation
