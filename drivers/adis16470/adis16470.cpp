@@ -243,6 +243,61 @@ Adis16470ReadResult Adis16470::reject(Adis16470ReadResult result, Adis16470Sampl
   return result;
 }
 
+Adis16470ReadResult Adis16470::unpack_burst(Adis16470SampleInfo& info) {
+  std::array<std::uint16_t, reg::kBurstWords>& w = info.raw;
+  int zeros = 0, ones = 0;
+  std::uint16_t sum = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    w[k] = static_cast<std::uint16_t>((burst_rx_[2 * k] << 8) | burst_rx_[2 * k + 1]);
+    zeros += w[k] == 0x0000;
+    ones += w[k] == 0xFFFF;
+    if (k < reg::kBurstChecksum) sum = static_cast<std::uint16_t>(sum + burst_rx_[2 * k] + burst_rx_[2 * k + 1]);
+  }
+  if (zeros == reg::kBurstWords || ones == reg::kBurstWords) return Adis16470ReadResult::kNoResponse;
+  if (sum != w[reg::kBurstChecksum]) return Adis16470ReadResult::kChecksum;
+  return Adis16470ReadResult::kOk;
+}
+
+Adis16470ReadResult Adis16470::check_status_words(Adis16470SampleInfo& info) {
+  const std::array<std::uint16_t, reg::kBurstWords>& w = info.raw;
+  info.diag_stat = w[reg::kBurstDiag];
+  info.data_cntr = w[reg::kBurstDataCntr];
+  info.temperature_c = static_cast<std::int16_t>(w[reg::kBurstTemp]) * reg::kTempCPerLsb;
+  if (info.diag_stat != 0) return Adis16470ReadResult::kDiagnostic;
+  if (have_data_cntr_) {
+    const auto step = static_cast<std::uint16_t>(info.data_cntr - last_data_cntr_);
+    if (step == 0) return Adis16470ReadResult::kStale;
+    info.missed_samples = step - 1u;
+    counters_.missed_samples += info.missed_samples;
+  }
+  have_data_cntr_ = true;
+  last_data_cntr_ = info.data_cntr;
+  return Adis16470ReadResult::kOk;
+}
+
+Adis16470ReadResult Adis16470::check_inertial(const Adis16470SampleInfo& info, std::array<std::int32_t, 6>& v) {
+  const std::array<std::uint16_t, reg::kBurstWords>& w = info.raw;
+  bool saturated = false, beyond = false, identical = identical_run_ > 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto g = static_cast<std::size_t>(a);
+    const auto x = static_cast<std::size_t>(a + 3);
+    v[g] = static_cast<std::int16_t>(w[static_cast<std::size_t>(reg::kBurstGyroX + a)]);
+    v[x] = static_cast<std::int16_t>(w[static_cast<std::size_t>(reg::kBurstAccelX + a)]);
+    saturated = saturated || v[g] == kRailLow || v[g] == kRailHigh || v[x] == kRailLow || v[x] == kRailHigh;
+    beyond = beyond || std::abs(v[g]) > reg::kGyroRatedLsb || std::abs(v[x]) > reg::kAccelRatedLsb;
+  }
+  if (saturated) return Adis16470ReadResult::kSaturated;
+  if (beyond) return Adis16470ReadResult::kOutOfRange;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto word = static_cast<std::uint16_t>(v[i]);
+    identical = identical && word == last_inertial_[i];
+    last_inertial_[i] = word;
+  }
+  identical_run_ = identical ? identical_run_ + 1 : 1;
+  if (identical_run_ >= config_.stuck_identical_samples) return Adis16470ReadResult::kStuck;
+  return Adis16470ReadResult::kOk;
+}
+
 Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, hal::ImuSample& out,
                                            Adis16470SampleInfo& info) {
   ++counters_.reads;
@@ -256,51 +311,11 @@ Adis16470ReadResult Adis16470::read_sample(std::int64_t t_ns, hal::ImuSample& ou
       {.tx = burst_tx_, .rx = burst_rx_, .delay_after_us = 0},
   }};
   if (!spi_.transfer(segments)) return reject(Adis16470ReadResult::kTransferFailed, info);
-
-  std::array<std::uint16_t, reg::kBurstWords>& w = info.raw;
-  int zeros = 0, ones = 0;
-  std::uint16_t sum = 0;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    w[k] = static_cast<std::uint16_t>((burst_rx_[2 * k] << 8) | burst_rx_[2 * k + 1]);
-    zeros += w[k] == 0x0000;
-    ones += w[k] == 0xFFFF;
-    if (k < reg::kBurstChecksum) sum = static_cast<std::uint16_t>(sum + burst_rx_[2 * k] + burst_rx_[2 * k + 1]);
-  }
-  if (zeros == reg::kBurstWords || ones == reg::kBurstWords) return reject(Adis16470ReadResult::kNoResponse, info);
-  if (sum != w[reg::kBurstChecksum]) return reject(Adis16470ReadResult::kChecksum, info);
-
-  info.diag_stat = w[reg::kBurstDiag];
-  info.data_cntr = w[reg::kBurstDataCntr];
-  info.temperature_c = static_cast<std::int16_t>(w[reg::kBurstTemp]) * reg::kTempCPerLsb;
-  if (info.diag_stat != 0) return reject(Adis16470ReadResult::kDiagnostic, info);
-  if (have_data_cntr_) {
-    const auto step = static_cast<std::uint16_t>(info.data_cntr - last_data_cntr_);
-    if (step == 0) return reject(Adis16470ReadResult::kStale, info);
-    info.missed_samples = step - 1u;
-    counters_.missed_samples += info.missed_samples;
-  }
-  have_data_cntr_ = true;
-  last_data_cntr_ = info.data_cntr;
-
+  Adis16470ReadResult result = unpack_burst(info);
+  if (result == Adis16470ReadResult::kOk) result = check_status_words(info);
   std::array<std::int32_t, 6> v{};
-  bool saturated = false, beyond = false, identical = identical_run_ > 0;
-  for (int a = 0; a < 3; ++a) {
-    const auto g = static_cast<std::size_t>(a);
-    const auto x = static_cast<std::size_t>(a + 3);
-    v[g] = static_cast<std::int16_t>(w[static_cast<std::size_t>(reg::kBurstGyroX + a)]);
-    v[x] = static_cast<std::int16_t>(w[static_cast<std::size_t>(reg::kBurstAccelX + a)]);
-    saturated = saturated || v[g] == kRailLow || v[g] == kRailHigh || v[x] == kRailLow || v[x] == kRailHigh;
-    beyond = beyond || std::abs(v[g]) > reg::kGyroRatedLsb || std::abs(v[x]) > reg::kAccelRatedLsb;
-  }
-  if (saturated) return reject(Adis16470ReadResult::kSaturated, info);
-  if (beyond) return reject(Adis16470ReadResult::kOutOfRange, info);
-  for (std::size_t i = 0; i < 6; ++i) {
-    const auto word = static_cast<std::uint16_t>(v[i]);
-    identical = identical && word == last_inertial_[i];
-    last_inertial_[i] = word;
-  }
-  identical_run_ = identical ? identical_run_ + 1 : 1;
-  if (identical_run_ >= config_.stuck_identical_samples) return reject(Adis16470ReadResult::kStuck, info);
+  if (result == Adis16470ReadResult::kOk) result = check_inertial(info, v);
+  if (result != Adis16470ReadResult::kOk) return reject(result, info);
 
   // Each OUT word is the upper half of a 32-bit two's complement value: the
   // value floored to whole LSB. Half an LSB centres it (else a bias of

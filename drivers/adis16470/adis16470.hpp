@@ -113,6 +113,17 @@ class Adis16470 final : public ImuDriver {
   [[gnu::format(printf, 3, 4)]] hal::Status fail(hal::Status status, const char* fmt, ...);
   Adis16470ReadResult reject(Adis16470ReadResult result, Adis16470SampleInfo& info);
 
+  // The steps of read_sample() after the burst transfer, in its order
+  // (RT-safe); each returns kOk or the result to reject with.
+  /// The burst's words into info.raw: no response (all 0x0000/0xFFFF) or a
+  /// wrong checksum.
+  Adis16470ReadResult unpack_burst(Adis16470SampleInfo& info);
+  /// DIAG_STAT, DATA_CNTR (stale or missed samples) and the temperature.
+  Adis16470ReadResult check_status_words(Adis16470SampleInfo& info);
+  /// Gyro and accelerometer words (v: gyro x, y, z, accel x, y, z in LSB):
+  /// saturated, beyond the rated range, or stuck.
+  Adis16470ReadResult check_inertial(const Adis16470SampleInfo& info, std::array<std::int32_t, 6>& v);
+
   hal::SpiDevice& spi_;
   hal::Clock& clock_;
   const char* device_name_;

@@ -24,6 +24,30 @@ std::int32_t sign_extend(std::uint16_t value, int bits) {
 constexpr std::int32_t kRail14Low = -8192;
 constexpr std::int32_t kRail14High = 8191;
 constexpr int kSelfTestPolls = 20;
+
+/// SMPL_PRD for the lowest rate >= r (r within the checked range): time base
+/// 0 while its divider fits, else time base 1.
+std::uint8_t smpl_prd_for_rate(double r) {
+  const double f0 = 1.0 / kAdisTimeBase0_s, f1 = 1.0 / kAdisTimeBase1_s;
+  int n = static_cast<int>(std::floor(f0 / r + 1e-9)) - 1;
+  if (n <= 127) return static_cast<std::uint8_t>(n < 0 ? 0 : n);
+  n = static_cast<int>(std::floor(f1 / r + 1e-9)) - 1;
+  return static_cast<std::uint8_t>(kAdisSmplPrdTimeBase | (n < 0 ? 0 : (n > 127 ? 127 : n)));
+}
+
+/// SENS_AVG[10:8] for a gyro range in deg/s; 0 for a range the parts lack.
+std::uint16_t sens_avg_range_code(int gyro_range_dps) {
+  switch (gyro_range_dps) {
+    case 75:
+      return 1;
+    case 150:
+      return 2;
+    case 300:
+      return 4;
+    default:
+      return 0;
+  }
+}
 constexpr std::int64_t kSelfTestPollNs = 5'000'000;
 
 }  // namespace
@@ -173,41 +197,18 @@ hal::Status Adis164xx::self_test() {
   return hal::Status::success();
 }
 
-hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
-  last_error_[0] = '\0';
-  configured_ = false;
-  if (part_ == nullptr) {
-    return fail(hal::Status::failure(hal::Errc::kClosed, "ADIS164xx configure: probe() first"),
-                "ADIS164xx: configure() before a successful probe()");
-  }
+hal::Status Adis164xx::check_config(const Adis164xxConfig& config, std::uint8_t& smpl,
+                                    std::uint16_t& sens) {
   const hal::Status bad = hal::Status::failure(hal::Errc::kInvalidArgument, "ADIS164xx configure");
-  // SMPL_PRD: the lowest rate >= the requested one.
   const double r = config.sample_rate_hz;
   const double f0 = 1.0 / kAdisTimeBase0_s, f1 = 1.0 / kAdisTimeBase1_s;
   if (!(r > 0.0) || !std::isfinite(r) || r > f0 * (1.0 + 1e-9) || r < f1 / 128.0) {
     return fail(bad, "ADIS164xx: sample_rate_hz %.3f outside %.4f..%.1f Hz", r, f1 / 128.0, f0);
   }
-  std::uint8_t smpl = 0;
-  int n = static_cast<int>(std::floor(f0 / r + 1e-9)) - 1;
-  if (n <= 127) {
-    smpl = static_cast<std::uint8_t>(n < 0 ? 0 : n);
-  } else {
-    n = static_cast<int>(std::floor(f1 / r + 1e-9)) - 1;
-    smpl = static_cast<std::uint8_t>(kAdisSmplPrdTimeBase | (n < 0 ? 0 : (n > 127 ? 127 : n)));
-  }
-  std::uint16_t range_code = 0;
-  switch (config.gyro_range_dps) {
-    case 75:
-      range_code = 1;
-      break;
-    case 150:
-      range_code = 2;
-      break;
-    case 300:
-      range_code = 4;
-      break;
-    default:
-      return fail(bad, "ADIS164xx: gyro_range_dps %d: use 75, 150 or 300", config.gyro_range_dps);
+  smpl = smpl_prd_for_rate(r);
+  const std::uint16_t range_code = sens_avg_range_code(config.gyro_range_dps);
+  if (range_code == 0) {
+    return fail(bad, "ADIS164xx: gyro_range_dps %d: use 75, 150 or 300", config.gyro_range_dps);
   }
   if (config.filter_taps_log2 > 6) {
     return fail(bad, "ADIS164xx: filter_taps_log2 %u: use 0..6 (1..64 taps)",
@@ -220,8 +221,12 @@ hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
     return fail(bad,
                 "ADIS164xx: stuck_identical_samples must be >= 2 and supply_min_v < supply_max_v");
   }
-  const auto sens = static_cast<std::uint16_t>((range_code << 8) | config.filter_taps_log2);
-  std::uint16_t msc = 0;
+  sens = static_cast<std::uint16_t>((range_code << 8) | config.filter_taps_log2);
+  return hal::Status::success();
+}
+
+hal::Status Adis164xx::write_config(const Adis164xxConfig& config, std::uint8_t smpl,
+                                    std::uint16_t sens, std::uint16_t& msc) {
   hal::Status s = read_register(part_->msc_ctrl, msc);
   if (!s) return fail(s, "ADIS164xx: reading MSC_CTRL on %s failed", device_name_);
   msc = static_cast<std::uint16_t>(msc & ~0x0007u);
@@ -239,9 +244,12 @@ hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
   s = low_power ? set_spi(kAdisSclkLowPowerHz, kAdisStallLowPowerUs)
                 : set_spi(kAdisSclkBurstHz, kAdisStallFastUs);
   if (!s) return fail(s, "ADIS164xx: cannot set the SPI speed of %s", device_name_);
+  return s;
+}
 
+hal::Status Adis164xx::verify_config(std::uint8_t smpl, std::uint16_t sens, std::uint16_t msc) {
   std::uint16_t smpl_back = 0, sens_back = 0, msc_back = 0;
-  s = read_register(part_->smpl_prd, smpl_back);
+  hal::Status s = read_register(part_->smpl_prd, smpl_back);
   if (s) s = read_register(part_->sens_avg, sens_back);
   if (s) s = read_register(part_->msc_ctrl, msc_back);
   if (!s) return fail(s, "ADIS164xx: reading the configuration back from %s failed", device_name_);
@@ -252,7 +260,10 @@ hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
                 "0x%04X/0x%04X, MSC_CTRL 0x%04X): check the SPI wiring",
                 device_name_, smpl_back, smpl, sens_back, sens, msc_back);
   }
+  return s;
+}
 
+void Adis164xx::adopt_config(const Adis164xxConfig& config, std::uint8_t smpl) {
   const double tb = (smpl & kAdisSmplPrdTimeBase) ? kAdisTimeBase1_s : kAdisTimeBase0_s;
   sample_rate_hz_ = 1.0 / (tb * static_cast<double>((smpl & 0x7F) + 1));
   const double gyro_dps_per_lsb = kAdisGyroDpsPerLsbAt300 * config.gyro_range_dps / 300.0;
@@ -264,6 +275,22 @@ hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
   identical_run_ = 0;
   config_ = config;
   configured_ = true;
+}
+
+hal::Status Adis164xx::configure(const Adis164xxConfig& config) {
+  last_error_[0] = '\0';
+  configured_ = false;
+  if (part_ == nullptr) {
+    return fail(hal::Status::failure(hal::Errc::kClosed, "ADIS164xx configure: probe() first"),
+                "ADIS164xx: configure() before a successful probe()");
+  }
+  std::uint8_t smpl = 0;
+  std::uint16_t sens = 0, msc = 0;
+  hal::Status s = check_config(config, smpl, sens);
+  if (s) s = write_config(config, smpl, sens, msc);
+  if (s) s = verify_config(smpl, sens, msc);
+  if (!s) return s;
+  adopt_config(config, smpl);
   return hal::Status::success();
 }
 
@@ -311,6 +338,89 @@ AdisReadResult Adis164xx::reject(AdisReadResult result, AdisSampleInfo& info) {
   return result;
 }
 
+bool Adis164xx::transfer_burst(int words) {
+  const auto bytes = static_cast<std::size_t>(2 * words);
+  const std::array<hal::SpiSegment, 2> segments{{
+      {.tx = burst_command_, .rx = {}, .delay_after_us = regs_.stall_us()},
+      {.tx = std::span<const std::uint8_t>(burst_tx_.data(), bytes),
+       .rx = std::span<std::uint8_t>(burst_rx_.data(), bytes),
+       .delay_after_us = 0},
+  }};
+  return static_cast<bool>(spi_.transfer(segments));
+}
+
+AdisReadResult Adis164xx::check_burst_flags(AdisSampleInfo& info) {
+  const AdisBurstLayout& L = part_->burst;
+  std::array<std::uint16_t, kAdisMaxBurstWords>& w = info.raw;
+  info.raw_words = L.words;
+  int zeros = 0, ones = 0, ea = 0;
+  for (int i = 0; i < L.words; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    w[k] = static_cast<std::uint16_t>((burst_rx_[2 * k] << 8) | burst_rx_[2 * k + 1]);
+    zeros += w[k] == 0x0000;
+    ones += w[k] == 0xFFFF;
+    ea += (w[k] & kAdisErrorAlarm) != 0;
+  }
+  if (zeros == L.words || ones == L.words) return AdisReadResult::kNoResponse;
+
+  // ND of SUPPLY_OUT, gyros and accelerometers: updated together every sample.
+  int nd = 0;
+  for (int i = 0; i < 7; ++i) nd += (w[static_cast<std::size_t>(i)] & kAdisNewData) != 0;
+  if ((ea != 0 && ea != L.words) || (nd != 0 && nd != 7)) return AdisReadResult::kInconsistentFlags;
+  info.new_data = nd == 7;
+  if (ea != 0) {
+    std::uint16_t diag = 0;
+    if (!read_register(part_->diag_stat, diag)) return AdisReadResult::kTransferFailed;
+    info.diag_stat = diag;
+    return diag == 0 ? AdisReadResult::kInconsistentFlags : AdisReadResult::kDiagnostic;
+  }
+  if (!info.new_data) return AdisReadResult::kStale;
+  return AdisReadResult::kOk;
+}
+
+void Adis164xx::decode_auxiliary(AdisSampleInfo& info) const {
+  const AdisBurstLayout& L = part_->burst;
+  const std::array<std::uint16_t, kAdisMaxBurstWords>& w = info.raw;
+  info.supply_v = (w[static_cast<std::size_t>(L.supply)] & 0x0FFF) * kAdisSupplyVPerLsb;
+  info.temperature_c =
+      25.0 + sign_extend(w[static_cast<std::size_t>(L.temp)], 12) * part_->temp_c_per_lsb;
+  for (int a = 0; a < 3; ++a) {
+    info.b_body_gauss[a] =
+        sign_extend(w[static_cast<std::size_t>(L.magn_x + a)], 14) * kAdisMagnGaussPerLsb;
+  }
+  if (L.baro >= 0) {
+    const auto hi = static_cast<std::uint32_t>(w[static_cast<std::size_t>(L.baro)] & 0x3FFF);
+    const auto lo = static_cast<std::uint32_t>(w[static_cast<std::size_t>(L.baro + 1)] & 0x00FF);
+    info.pressure_mbar = static_cast<double>((hi << 8) | lo) * (kAdisBaroMbarPerLsb / 256.0);
+  }
+}
+
+AdisReadResult Adis164xx::check_inertial(const AdisSampleInfo& info,
+                                         std::array<std::int32_t, 6>& v) {
+  const AdisBurstLayout& L = part_->burst;
+  const std::array<std::uint16_t, kAdisMaxBurstWords>& w = info.raw;
+  bool saturated = false, beyond = false, identical = identical_run_ > 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto g = static_cast<std::size_t>(a);
+    const auto x = static_cast<std::size_t>(a + 3);
+    v[g] = sign_extend(w[static_cast<std::size_t>(L.gyro_x + a)], 14);
+    v[x] = sign_extend(w[static_cast<std::size_t>(L.accel_x + a)], 14);
+    saturated = saturated || v[g] == kRail14Low || v[g] == kRail14High || v[x] == kRail14Low ||
+                v[x] == kRail14High;
+    beyond = beyond || std::abs(v[g]) > gyro_rated_lsb_ || std::abs(v[x]) > accel_rated_lsb_;
+  }
+  if (saturated) return AdisReadResult::kSaturated;
+  if (beyond) return AdisReadResult::kOutOfRange;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto word = static_cast<std::uint16_t>(v[i] & 0x3FFF);
+    identical = identical && word == last_inertial_[i];
+    last_inertial_[i] = word;
+  }
+  identical_run_ = identical ? identical_run_ + 1 : 1;
+  if (identical_run_ >= config_.stuck_identical_samples) return AdisReadResult::kStuck;
+  return AdisReadResult::kOk;
+}
+
 AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, hal::ImuSample& out,
                                       AdisSampleInfo& info) {
   ++counters_.reads;
@@ -324,82 +434,16 @@ AdisReadResult Adis164xx::read_sample(std::int64_t t_ns, hal::ImuSample& out,
     info.raw_words = 0;
     return reject(AdisReadResult::kNotConfigured, info);
   }
-  const AdisBurstLayout& L = part_->burst;
-  const auto bytes = static_cast<std::size_t>(2 * L.words);
-  const std::array<hal::SpiSegment, 2> segments{{
-      {.tx = burst_command_, .rx = {}, .delay_after_us = regs_.stall_us()},
-      {.tx = std::span<const std::uint8_t>(burst_tx_.data(), bytes),
-       .rx = std::span<std::uint8_t>(burst_rx_.data(), bytes),
-       .delay_after_us = 0},
-  }};
-  if (!spi_.transfer(segments)) return reject(AdisReadResult::kTransferFailed, info);
-
-  std::array<std::uint16_t, kAdisMaxBurstWords>& w = info.raw;
-  info.raw_words = L.words;
-  int zeros = 0, ones = 0, ea = 0;
-  for (int i = 0; i < L.words; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    w[k] = static_cast<std::uint16_t>((burst_rx_[2 * k] << 8) | burst_rx_[2 * k + 1]);
-    zeros += w[k] == 0x0000;
-    ones += w[k] == 0xFFFF;
-    ea += (w[k] & kAdisErrorAlarm) != 0;
-  }
-  if (zeros == L.words || ones == L.words) return reject(AdisReadResult::kNoResponse, info);
-
-  // ND of SUPPLY_OUT, gyros and accelerometers: updated together every sample.
-  int nd = 0;
-  for (int i = 0; i < 7; ++i) nd += (w[static_cast<std::size_t>(i)] & kAdisNewData) != 0;
-  if ((ea != 0 && ea != L.words) || (nd != 0 && nd != 7)) {
-    return reject(AdisReadResult::kInconsistentFlags, info);
-  }
-  info.new_data = nd == 7;
-  if (ea != 0) {
-    std::uint16_t diag = 0;
-    if (!read_register(part_->diag_stat, diag))
-      return reject(AdisReadResult::kTransferFailed, info);
-    info.diag_stat = diag;
-    return reject(diag == 0 ? AdisReadResult::kInconsistentFlags : AdisReadResult::kDiagnostic,
-                  info);
-  }
-  if (!info.new_data) return reject(AdisReadResult::kStale, info);
-
-  info.supply_v = (w[static_cast<std::size_t>(L.supply)] & 0x0FFF) * kAdisSupplyVPerLsb;
-  info.temperature_c =
-      25.0 + sign_extend(w[static_cast<std::size_t>(L.temp)], 12) * part_->temp_c_per_lsb;
-  for (int a = 0; a < 3; ++a) {
-    info.b_body_gauss[a] =
-        sign_extend(w[static_cast<std::size_t>(L.magn_x + a)], 14) * kAdisMagnGaussPerLsb;
-  }
-  if (L.baro >= 0) {
-    const auto hi = static_cast<std::uint32_t>(w[static_cast<std::size_t>(L.baro)] & 0x3FFF);
-    const auto lo = static_cast<std::uint32_t>(w[static_cast<std::size_t>(L.baro + 1)] & 0x00FF);
-    info.pressure_mbar = static_cast<double>((hi << 8) | lo) * (kAdisBaroMbarPerLsb / 256.0);
-  }
+  if (!transfer_burst(part_->burst.words)) return reject(AdisReadResult::kTransferFailed, info);
+  AdisReadResult result = check_burst_flags(info);
+  if (result != AdisReadResult::kOk) return reject(result, info);
+  decode_auxiliary(info);
   if (!(info.supply_v >= config_.supply_min_v && info.supply_v <= config_.supply_max_v)) {
     return reject(AdisReadResult::kSupplyOutOfRange, info);
   }
-
   std::array<std::int32_t, 6> v{};
-  bool saturated = false, beyond = false, identical = identical_run_ > 0;
-  for (int a = 0; a < 3; ++a) {
-    const auto g = static_cast<std::size_t>(a);
-    const auto x = static_cast<std::size_t>(a + 3);
-    v[g] = sign_extend(w[static_cast<std::size_t>(L.gyro_x + a)], 14);
-    v[x] = sign_extend(w[static_cast<std::size_t>(L.accel_x + a)], 14);
-    saturated = saturated || v[g] == kRail14Low || v[g] == kRail14High || v[x] == kRail14Low ||
-                v[x] == kRail14High;
-    beyond = beyond || std::abs(v[g]) > gyro_rated_lsb_ || std::abs(v[x]) > accel_rated_lsb_;
-  }
-  if (saturated) return reject(AdisReadResult::kSaturated, info);
-  if (beyond) return reject(AdisReadResult::kOutOfRange, info);
-  for (std::size_t i = 0; i < 6; ++i) {
-    const auto word = static_cast<std::uint16_t>(v[i] & 0x3FFF);
-    identical = identical && word == last_inertial_[i];
-    last_inertial_[i] = word;
-  }
-  identical_run_ = identical ? identical_run_ + 1 : 1;
-  if (identical_run_ >= config_.stuck_identical_samples)
-    return reject(AdisReadResult::kStuck, info);
+  result = check_inertial(info, v);
+  if (result != AdisReadResult::kOk) return reject(result, info);
 
   out.t_ns = t_ns;
   for (int a = 0; a < 3; ++a) {

@@ -121,6 +121,30 @@ class Adis164xx final : public ImuDriver {
   [[gnu::format(printf, 3, 4)]] hal::Status fail(hal::Status status, const char* fmt, ...);
   AdisReadResult reject(AdisReadResult result, AdisSampleInfo& info);
 
+  // The steps of configure(), in its order.
+  /// Checks the configuration; its SMPL_PRD and SENS_AVG words.
+  hal::Status check_config(const Adis164xxConfig& config, std::uint8_t& smpl, std::uint16_t& sens);
+  /// Writes SENS_AVG, MSC_CTRL (data-ready line; `msc`: the word written)
+  /// and SMPL_PRD, then the SPI speed and stall time of the resulting mode.
+  hal::Status write_config(const Adis164xxConfig& config, std::uint8_t smpl, std::uint16_t sens,
+                           std::uint16_t& msc);
+  /// Reads the three registers back: kIo if they differ from what was written.
+  hal::Status verify_config(std::uint8_t smpl, std::uint16_t sens, std::uint16_t msc);
+  /// The sample rate and scale factors of the configuration; ready to read.
+  void adopt_config(const Adis164xxConfig& config, std::uint8_t smpl);
+
+  // The steps of read_sample(), in its order (RT-safe).
+  /// The burst read: the command, then `words` words in one transfer.
+  bool transfer_burst(int words);
+  /// Unpacks the burst into info.raw and checks its ND/EA flags (DIAG_STAT
+  /// read on an error alarm): kOk or the result to reject with.
+  AdisReadResult check_burst_flags(AdisSampleInfo& info);
+  /// Supply, temperature, magnetometer and pressure of the burst into info.
+  void decode_auxiliary(AdisSampleInfo& info) const;
+  /// Gyro and accelerometer words (v: gyro x, y, z, accel x, y, z in LSB):
+  /// saturated, beyond the rated range, or stuck; else kOk.
+  AdisReadResult check_inertial(const AdisSampleInfo& info, std::array<std::int32_t, 6>& v);
+
   hal::SpiDevice& spi_;
   hal::Clock& clock_;
   const char* device_name_;
