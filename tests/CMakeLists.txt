@@ -8,3 +8,5 @@ foreach(dir unit unit/world unit/estimation unit/control unit/vehicle unit/execu
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The UD filter's usage example (rt_core/math/examples): built and run.
+add_subdirectory(${PROJECT_SOURCE_DIR}/rt_core/math/examples ${CMAKE_CURRENT_BINARY_DIR}/examples/ud)

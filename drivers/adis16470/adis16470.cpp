@@ -253,7 +253,8 @@ Adis16470ReadResult Adis16470::unpack_burst(Adis16470SampleInfo& info) {
     ones += w[k] == 0xFFFF;
     if (k < reg::kBurstChecksum) sum = static_cast<std::uint16_t>(sum + burst_rx_[2 * k] + burst_rx_[2 * k + 1]);
   }
-  if (zeros == reg::kBurstWords || ones == reg::kBurstWords) return Adis16470ReadResult::kNoResponse;
+  if (zeros == reg::kBurstWords || ones == reg::kBurstWords)
+    return Adis16470ReadResult::kNoResponse;
   if (sum != w[reg::kBurstChecksum]) return Adis16470ReadResult::kChecksum;
   return Adis16470ReadResult::kOk;
 }
@@ -275,7 +276,8 @@ Adis16470ReadResult Adis16470::check_status_words(Adis16470SampleInfo& info) {
   return Adis16470ReadResult::kOk;
 }
 
-Adis16470ReadResult Adis16470::check_inertial(const Adis16470SampleInfo& info, std::array<std::int32_t, 6>& v) {
+Adis16470ReadResult Adis16470::check_inertial(const Adis16470SampleInfo& info,
+                                              std::array<std::int32_t, 6>& v) {
   const std::array<std::uint16_t, reg::kBurstWords>& w = info.raw;
   bool saturated = false, beyond = false, identical = identical_run_ > 0;
   for (int a = 0; a < 3; ++a) {

@@ -122,7 +122,8 @@ class Adis16470 final : public ImuDriver {
   Adis16470ReadResult check_status_words(Adis16470SampleInfo& info);
   /// Gyro and accelerometer words (v: gyro x, y, z, accel x, y, z in LSB):
   /// saturated, beyond the rated range, or stuck.
-  Adis16470ReadResult check_inertial(const Adis16470SampleInfo& info, std::array<std::int32_t, 6>& v);
+  Adis16470ReadResult check_inertial(const Adis16470SampleInfo& info,
+                                     std::array<std::int32_t, 6>& v);
 
   hal::SpiDevice& spi_;
   hal::Clock& clock_;

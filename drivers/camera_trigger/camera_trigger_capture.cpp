@@ -153,8 +153,8 @@ bool CameraTriggerCapture::close_passed_window(LineState& s, std::int64_t t_ns,
   return true;
 }
 
-CaptureOutcome CameraTriggerCapture::relock(LineState& s, const hal::EdgeEvent& edge,
-                                            bool emitted, hal::TriggerEvent& exposure) {
+CaptureOutcome CameraTriggerCapture::relock(LineState& s, const hal::EdgeEvent& edge, bool emitted,
+                                            hal::TriggerEvent& exposure) {
   ++s.counters.relocks;  // camera stopped and restarted: n = 1, new phase
   Candidate restart;
   restart.active = true;

@@ -113,8 +113,8 @@ void set_thread_attributes(pthread_attr_t& pattr, const RtThreadAttributes& attr
 
 /// The report of a started thread: "name: policy, CPU, stack" and the
 /// downgrades, if any.
-void write_start_summary(const char* name, const RtThreadAttributes& attrs, const RtStartGrant& grant,
-                         std::size_t stack, RtStartReport& report) {
+void write_start_summary(const char* name, const RtThreadAttributes& attrs,
+                         const RtStartGrant& grant, std::size_t stack, RtStartReport& report) {
   report.fifo_granted = grant.fifo;
   report.affinity_granted = grant.cpu;
   char summary[96] = {};

@@ -281,13 +281,14 @@ class LrIns {
   // The cycle (lr_ins_prediction.hpp).
   void plan_cycle(CyclePlan& plan);
   typename Cov::Prediction& reset_prediction(const CyclePlan& plan);
-  bool write_interval_rows(typename Cov::Prediction& pr, const CyclePlan& plan, std::int64_t t_start_ns);
+  bool write_interval_rows(typename Cov::Prediction& pr, const CyclePlan& plan,
+                           std::int64_t t_start_ns);
   Slot<double> write_augmentation_rows(typename Cov::Prediction& pr, int taps);
   void write_survivor_copies(typename Cov::Prediction& pr, const CyclePlan& plan);
   int order_next_slots(const CyclePlan& plan, const Slot<double>& prf,
                        std::array<Slot<double>, kMaxSlots>& next) const;
-  void adopt_predicted_slots(const CyclePlan& plan, const std::array<Slot<double>, kMaxSlots>& next, int count,
-                             const SwitchLayout& layout);
+  void adopt_predicted_slots(const CyclePlan& plan, const std::array<Slot<double>, kMaxSlots>& next,
+                             int count, const SwitchLayout& layout);
   void run_updates();
 
   // Prediction (lr_ins_prediction.hpp).
@@ -303,7 +304,8 @@ class LrIns {
                          const std::array<int, kMaxSlots>& order, int count, int switch_slot);
   void add_staged_row(int final_row, S coefficient, int staged_row);
   void apply_switch_to_direct_states(const SwitchTransform<double>& t);
-  void compose_switch(const std::array<Slot<double>, kMaxSlots>& next, int count, int lead, SwitchLayout& layout);
+  void compose_switch(const std::array<Slot<double>, kMaxSlots>& next, int count, int lead,
+                      SwitchLayout& layout);
   void finish_switch(const SwitchTransform<double>& transform, int reference_out);
 
   // Updates (lr_ins_updates.hpp).

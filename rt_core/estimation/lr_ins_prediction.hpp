@@ -344,7 +344,8 @@ void LrIns<S, Cov>::cycle() {
   plan_cycle(plan);
   interval_.reset();
   const std::int64_t t_start_ns = imu_steps_.empty() ? t_imu_ns_ : imu_steps_.at(0).t0_ns;
-  plan.taps = replay_imu_steps(plan.accepted_triggers, plan.pose_clone, plan.tap_pose, plan.tap_trigger);
+  plan.taps =
+      replay_imu_steps(plan.accepted_triggers, plan.pose_clone, plan.tap_pose, plan.tap_trigger);
   auto& pr = reset_prediction(plan);
   if (!write_interval_rows(pr, plan, t_start_ns)) {
     fail_prediction();
@@ -352,7 +353,8 @@ void LrIns<S, Cov>::cycle() {
   }
   dp_since_prediction_m_.setZero();
   dv_since_prediction_mps_.setZero();
-  const Slot<double> prf = plan.augmenting ? write_augmentation_rows(pr, plan.taps) : Slot<double>{};
+  const Slot<double> prf =
+      plan.augmenting ? write_augmentation_rows(pr, plan.taps) : Slot<double>{};
   write_survivor_copies(pr, plan);
   std::array<Slot<double>, kMaxSlots> next{};
   const int count = order_next_slots(plan, prf, next);

@@ -82,6 +82,32 @@ class UdCovariance {
     return true;
   }
 
+  /// P = U diag(d) U^T from given factors: U n x n unit upper triangular
+  /// (ones on the diagonal, zeros below it), d n entries. Refuses (and keeps
+  /// the old factor) a U that is not square or not unit upper triangular, a
+  /// d of another size, n beyond the capacity, a non-finite entry, or a
+  /// negative d.
+  template <typename DerivedU, typename DerivedD>
+  bool set_factors(const Eigen::MatrixBase<DerivedU>& u, const Eigen::MatrixBase<DerivedD>& d) {
+    const int n = int(u.rows());
+    if (n != int(u.cols()) || n > Capacity || int(d.size()) != n) return false;
+    for (int j = 0; j < n; ++j) {
+      if (!(d(j) >= S(0)) || !std::isfinite(double(d(j)))) return false;
+      for (int i = 0; i < n; ++i) {
+        const double entry = double(u(i, j));
+        if (!std::isfinite(entry) || (i == j && entry != 1.0) || (i > j && entry != 0.0))
+          return false;
+      }
+    }
+    n_ = n;
+    const int o = offset();
+    for (int i = 0; i < n; ++i) {
+      d_(o + i) = S(d(i));
+      for (int j = 0; j < n; ++j) u_(o + i, o + j) = S(u(i, j));
+    }
+    return true;
+  }
+
   /// Scratch description for the next predict(); fill it after reset().
   Prediction& prediction() { return prediction_; }
 
@@ -100,90 +126,103 @@ class UdCovariance {
   bool predict() {
     const Prediction& pr = prediction_;
     if (!pr.valid() || pr.old_size != n_) return false;
-    const int m = pr.new_size;
-    const int c = pr.computed_rows;
-    const int nq = pr.noise_count;
+    const int new_size = pr.new_size;
+    const int computed_rows = pr.computed_rows;  // rows of Phi~ and G~; the rest are copies
+    const int noise_count = pr.noise_count;      // columns of G~, weights Q~
     list_nonzeros();
     remove_unused_states();
     apply_peak_hint();
-    const int n = n_;
-    const Suffix sx = find_suffix();
-    const int big = m + sx.transient;  // the new factor until the transient states go
-    const int r = sx.first_row;        // rows to triangularize
-    const int s0 = sx.first_position;  // old peak columns [s0, n)
-    const int t = big - r;
-    const int o_old = offset();
-    const int o_new = Capacity - big;
+    const int old_size = n_;  // columns of Phi~ U: the old states kept, weights D
+    const Suffix suffix = find_suffix();
+    // The new factor until the transient states go.
+    const int size_with_transient = new_size + suffix.transient;
+    const int triangularized_rows = suffix.first_row;  // rows [0, this) are triangularized
+    const int peak_begin = suffix.first_position;      // old peak columns [peak_begin, old_size)
+    const int peak_width = size_with_transient - triangularized_rows;
+    const int old_offset = offset();
+    const int new_offset = Capacity - size_with_transient;
 
     // Rows of Y, with the peak columns read off directly: their orthogonalized
     // rows are unit vectors, so U+(i, peak) is the entry of Y itself. Each row
     // carries the column interval [lo, hi) outside which it is zero: U is
     // triangular, so row s of U starts at column s, and only computed rows
     // carry noise.
-    const int built = sx.blocks > 0 ? m : r;  // copies of an unchanged peak need no row
-    for (int i = 0; i < built; ++i) {
-      S* yi = y_.row(i).data();
-      const int first = i < r ? 0 : s0;
-      for (int k = first; k < n + (i < r ? nq : 0); ++k) yi[k] = S(0);
-      int lo = s0;
-      if (i < c) {
-        const int* nonzero = nonzero_.row(i).data();
+    const int rows_built = suffix.blocks > 0
+                               ? new_size
+                               : triangularized_rows;  // copies of an unchanged peak need no row
+    for (int i = 0; i < rows_built; ++i) {
+      S* y_row = y_.row(i).data();
+      const bool triangularized = i < triangularized_rows;
+      const int first_column = triangularized ? 0 : peak_begin;
+      for (int k = first_column; k < old_size + (triangularized ? noise_count : 0); ++k)
+        y_row[k] = S(0);
+      int first_nonzero = peak_begin;
+      if (i < computed_rows) {
+        const int* used_states = nonzero_.row(i).data();
         for (int q = 0; q < nonzero_count_(i); ++q) {
-          const int old = nonzero[q];
-          const S a = pr.phi(i, old);
-          const int s = pos_(old);
-          lo = std::min(lo, s);
-          for (int k = s; k < n; ++k) yi[k] += a * u_(o_old + s, o_old + k);  // a row: strided
+          const int old_state = used_states[q];
+          const S phi_entry = pr.phi(i, old_state);
+          const int place = pos_(old_state);
+          first_nonzero = std::min(first_nonzero, place);
+          for (int k = place; k < old_size; ++k) {
+            y_row[k] += phi_entry * u_(old_offset + place, old_offset + k);  // a row: strided
+          }
         }
-        if (i < r) {
-          for (int k = 0; k < nq; ++k) yi[n + k] = pr.g(i, k);
+        if (triangularized) {
+          for (int k = 0; k < noise_count; ++k) y_row[old_size + k] = pr.g(i, k);
         }
       } else {
-        const int s = pos_(pr.copy_from[std::size_t(i - c)]);
-        lo = std::min(lo, s);
-        for (int k = s; k < n; ++k) yi[k] = u_(o_old + s, o_old + k);
+        const int place = pos_(pr.copy_from[std::size_t(i - computed_rows)]);
+        first_nonzero = std::min(first_nonzero, place);
+        for (int k = place; k < old_size; ++k) y_row[k] = u_(old_offset + place, old_offset + k);
       }
-      lo_(i) = lo;
-      hi_(i) = lo < s0 ? s0 : 0;
+      lo_(i) = first_nonzero;
+      hi_(i) = first_nonzero < peak_begin ? peak_begin : 0;
     }
     // The kept rows at the top: U+ is the (unmixed) Y itself, in place (their
     // old and new places are the same storage); copies of an unchanged peak
     // are already there.
-    if (sx.blocks > 0) {
-      unmix_suffix_blocks(r, m, s0, o_old);
-      for (int i = r; i < m; ++i) {
-        const S* yi = y_.row(i).data();
-        for (int k = i + 1; k < big; ++k) u_(o_new + i, o_new + k) = yi[s0 + k - r];
-        u_(o_new + i, o_new + i) = S(1);
+    if (suffix.blocks > 0) {
+      unmix_suffix_blocks(triangularized_rows, new_size, peak_begin, old_offset);
+      for (int i = triangularized_rows; i < new_size; ++i) {
+        const S* y_row = y_.row(i).data();
+        for (int k = i + 1; k < size_with_transient; ++k) {
+          u_(new_offset + i, new_offset + k) = y_row[peak_begin + k - triangularized_rows];
+        }
+        u_(new_offset + i, new_offset + i) = S(1);
       }
     }
-    // Weights of the columns that take part in the triangularization; noise
-    // columns of zero variance contribute nothing and are left out.
-    for (int k = 0; k < s0; ++k) w_(k) = d_(o_old + k);
-    int width = s0;
-    for (int k = 0; k < nq; ++k) {
+    // Weights of the columns that take part in the triangularization (D of
+    // the old states below the peak, then Q~); noise columns of zero
+    // variance contribute nothing and are left out.
+    for (int k = 0; k < peak_begin; ++k) w_(k) = d_(old_offset + k);
+    int weighted_columns = peak_begin;
+    for (int k = 0; k < noise_count; ++k) {
       if (pr.q(k) == S(0)) continue;
-      noise_column_(width - s0) = k;
-      w_(width++) = pr.q(k);
+      noise_column_(weighted_columns - peak_begin) = k;
+      w_(weighted_columns++) = pr.q(k);
     }
-    // Peak block of U+ (rows [0, r), cols [r, big)) and compaction of the rest.
-    for (int i = 0; i < r; ++i) {
-      S* yi = y_.row(i).data();
-      for (int k = 0; k < t; ++k) u_(o_new + i, o_new + r + k) = yi[s0 + k];
-      for (int k = s0; k < width; ++k) {
-        yi[k] = yi[n + noise_column_(k - s0)];
-        if (yi[k] != S(0)) {
+    // Peak block of U+ (rows [0, triangularized_rows), cols
+    // [triangularized_rows, size_with_transient)) and compaction of the rest.
+    for (int i = 0; i < triangularized_rows; ++i) {
+      S* y_row = y_.row(i).data();
+      for (int k = 0; k < peak_width; ++k) {
+        u_(new_offset + i, new_offset + triangularized_rows + k) = y_row[peak_begin + k];
+      }
+      for (int k = peak_begin; k < weighted_columns; ++k) {
+        y_row[k] = y_row[old_size + noise_column_(k - peak_begin)];
+        if (y_row[k] != S(0)) {
           lo_(i) = std::min(lo_(i), k);
           hi_(i) = k + 1;
         }
       }
       if (hi_(i) == 0) lo_(i) = 0;  // an all-zero row
     }
-    triangularize(r, width, o_new);
-    n_ = big;
-    if (sx.transient > 0) {
-      for (int i = 0; i < big; ++i) unused_(i) = int(i >= m);
-      n_ = marginalizer_.remove(u_, d_, big, unused_);
+    triangularize(triangularized_rows, weighted_columns, new_offset);
+    n_ = size_with_transient;
+    if (suffix.transient > 0) {
+      for (int i = 0; i < size_with_transient; ++i) unused_(i) = int(i >= new_size);
+      n_ = marginalizer_.remove(u_, d_, size_with_transient, unused_);
     }
     return true;
   }

@@ -156,6 +156,63 @@ TYPED_TEST(UdCovarianceTest, InitializeRefusesInvalidAndKeepsOldFactor) {
   EXPECT_TRUE(identical(snapshot(*this->ud), before));
 }
 
+TYPED_TEST(UdCovarianceTest, SetFactorsGivesUDUt) {
+  using S = TypeParam;
+  for (int n : {1, 15, 27, kCapacity}) {
+    Eigen::MatrixXd u = Eigen::MatrixXd::Identity(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) u(i, j) = uniform(this->rng, -0.5, 0.5);
+    }
+    Eigen::VectorXd d(n);
+    for (int i = 0; i < n; ++i) d(i) = std::pow(10.0, uniform(this->rng, -4.0, 1.0));
+    d(0) = 0.0;  // zero variance is allowed
+    // Round to S first, so that the reference holds exactly the factors set.
+    const Eigen::MatrixXd us = u.cast<S>().template cast<double>();
+    const Eigen::VectorXd ds = d.cast<S>().template cast<double>();
+    ASSERT_TRUE(this->ud->set_factors(us.cast<S>(), ds.cast<S>())) << "n=" << n;
+    const Eigen::MatrixXd p = us * ds.asDiagonal() * us.transpose();
+    ASSERT_TRUE(this->ref->initialize(0.5 * (p + p.transpose())));
+    EXPECT_EQ(this->ud->size(), n);
+    EXPECT_LT(this->err(), this->kTol) << "n=" << n;
+    EXPECT_TRUE(this->ud->valid());
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(this->ud->d(i), S(ds(i)));
+      for (int j = 0; j < n; ++j) EXPECT_EQ(this->ud->u(i, j), S(us(i, j)));
+    }
+  }
+}
+
+TYPED_TEST(UdCovarianceTest, SetFactorsRefusesInvalidAndKeepsOldFactor) {
+  using S = TypeParam;
+  this->init(random_psd(this->rng, 33));
+  const Eigen::MatrixXd before = snapshot(*this->ud);
+  const int n = 12;
+  Eigen::MatrixXd good_u = Eigen::MatrixXd::Identity(n, n);
+  good_u(2, 7) = 0.3;
+  const Eigen::VectorXd good_d = Eigen::VectorXd::Ones(n);
+  auto refuse = [&](const Eigen::MatrixXd& u, const Eigen::VectorXd& d, const char* what) {
+    EXPECT_FALSE(this->ud->set_factors(u.cast<S>(), d.cast<S>())) << what;
+    EXPECT_TRUE(identical(snapshot(*this->ud), before)) << what;
+  };
+  Eigen::MatrixXd u = good_u;
+  u(4, 4) = 2.0;
+  refuse(u, good_d, "diagonal of U not 1");
+  u = good_u;
+  u(7, 2) = 1e-3;
+  refuse(u, good_d, "nonzero below the diagonal");
+  u = good_u;
+  u(1, 9) = std::numeric_limits<double>::quiet_NaN();
+  refuse(u, good_d, "NaN in U");
+  Eigen::VectorXd d = good_d;
+  d(5) = -1e-6;
+  refuse(good_u, d, "negative d");
+  d(5) = std::numeric_limits<double>::infinity();
+  refuse(good_u, d, "Inf d");
+  refuse(good_u, Eigen::VectorXd::Ones(n + 1), "d of another size");
+  refuse(Eigen::MatrixXd::Identity(n, n + 1), good_d, "U not square");
+  refuse(Eigen::MatrixXd::Identity(100, 100), Eigen::VectorXd::Ones(100), "beyond capacity");
+}
+
 TYPED_TEST(UdCovarianceTest, Propagation) {
   for (int trial = 0; trial < 15; ++trial) {
     const int n = slot_index(trial);
