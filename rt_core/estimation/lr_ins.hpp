@@ -278,7 +278,7 @@ class LrIns {
     int reference_out = -1;                            ///< the PRF target's new slot
   };
 
-  // The cycle (lr_ins_prediction.hpp).
+  // The cycle (lr_ins_prediction.hpp; run_updates in lr_ins_updates.hpp).
   void plan_cycle(CyclePlan& plan);
   typename Cov::Prediction& reset_prediction(const CyclePlan& plan);
   bool write_interval_rows(typename Cov::Prediction& pr, const CyclePlan& plan,
