@@ -30,3 +30,7 @@ navbox_test_room(rt rt)
 navbox_test_room(latency tools)
 navbox_test_room(wcet tools)
 navbox_test_room(layers layers)
+
+# The UD filter's usage example (rt_core/math/examples): built and run.
+add_subdirectory(${PROJECT_SOURCE_DIR}/rt_core/math/examples ${CMAKE_CURRENT_BINARY_DIR}/examples/ud)
+set_property(DIRECTORY ${PROJECT_SOURCE_DIR}/rt_core/math/examples PROPERTY LABELS unit)
