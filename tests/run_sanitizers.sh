@@ -31,7 +31,8 @@ run_asan() {
   cmake --preset asan
   cmake --build --preset asan --target navbox-board-check navbox-sim
   build_folders asan tests/unit tests/unit/world tests/unit/estimation tests/unit/control tests/unit/vehicle \
-    tests/unit/executive tests/unit/hal_linux tests/unit/board tests/unit/drivers tests/sim
+    tests/unit/executive tests/unit/hal_linux tests/unit/board tests/unit/vehicle_file tests/unit/drivers \
+    tests/examples/ud tests/sim
   ctest --preset asan
 }
 
