@@ -12,7 +12,8 @@
 #include "sim/vehicle/simulated_quadrotor.hpp"
 #include "sim/world/baro_model.hpp"
 #include "sim/world/camera_trigger.hpp"
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
+#include "sim/world/imu_noise.hpp"
 #include "sim/world/imu_model.hpp"
 #include "sim/world/initial_estimate.hpp"
 #include "sim/world/keyframe_vo_sensor.hpp"
@@ -74,7 +75,7 @@ struct Rig {
   }
   static estimation::LrInsOptions filter_options(const FlyConfig& c) {
     estimation::LrInsOptions o;
-    o.imu = filter_imu_noise(ImuNoise::adis16407());
+    o.imu = estimation::imu_noise_densities(ImuNoise::adis16407());
     o.camera = default_camera_extrinsics();
     o.odometry[0].line = 0;
     o.odometry[0].max_delay_s = c.vo_delay_s + 1.0 / c.camera_hz + 0.05;

@@ -10,7 +10,8 @@
 #include "sim/world/keyframe_vo_sensor.hpp"
 #include "sim/world/seed_streams.hpp"
 #include "sim/world/thesis_flight.hpp"
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
+#include "sim/world/imu_noise.hpp"
 #include "sim/world/initial_estimate.hpp"
 #include "sim/scenarios/sensor_batch.hpp"
 #include "rt_core/executive/allocation_counter.hpp"
@@ -62,7 +63,7 @@ FlightResult run_flight(const FlightConfig& config) {
   BaroModel baro(BaroOptions{}, derive_seed(config.seed, 103));
 
   estimation::LrInsOptions options;
-  options.imu = filter_imu_noise(imu_noise);
+  options.imu = estimation::imu_noise_densities(imu_noise);
   options.camera = vo_options.extrinsics;
   options.odometry[0].line = trigger_options.line;
   options.odometry[0].max_delay_s = config.delay_s + 1.0 / config.f_hz + 0.05;

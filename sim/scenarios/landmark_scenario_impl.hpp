@@ -16,7 +16,8 @@
 #include "sim/world/prf_sensor.hpp"
 #include "sim/world/seed_streams.hpp"
 #include "sim/scenarios/covariance_health.hpp"
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
+#include "sim/world/imu_noise.hpp"
 #include "sim/world/initial_estimate.hpp"
 #include "sim/scenarios/sensor_batch.hpp"
 #include "rt_core/executive/allocation_counter.hpp"
@@ -81,7 +82,7 @@ LandmarkResult run_landmark(const LandmarkConfig& config) {
   PrfSensor prf(prf_options, world.landmarks(), derive_seed(config.seed, 203));
 
   estimation::LrInsOptions options;
-  options.imu = filter_imu_noise(imu_noise);
+  options.imu = estimation::imu_noise_densities(imu_noise);
   options.camera = vo_options.extrinsics;
   options.odometry[0].line = trigger_options.line;
   options.odometry[0].max_delay_s = config.delay_s + 0.25;

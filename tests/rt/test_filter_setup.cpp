@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
+#include "sim/world/imu_noise.hpp"
 #include "rt_core/app/filter_setup.hpp"
 
 namespace {
@@ -45,7 +46,7 @@ TEST(FilterSetup, ImuNoiseIsTheModelsDataSheet) {
                                                              {board::ImuModel::kAdis16470, sim::ImuNoise::adis16470()}};
   for (const auto& [model, datasheet] : parts) {
     const estimation::ImuNoiseDensities got = app::imu_noise(model);
-    const estimation::ImuNoiseDensities sheet = sim::filter_imu_noise(datasheet);
+    const estimation::ImuNoiseDensities sheet = estimation::imu_noise_densities(datasheet);
     EXPECT_EQ(got.gyro_radps_per_rthz, sheet.gyro_radps_per_rthz);
     EXPECT_EQ(got.accel_mps2_per_rthz, sheet.accel_mps2_per_rthz);
     EXPECT_EQ(got.gyro_bias_radps2_per_rthz, sheet.gyro_bias_radps2_per_rthz);

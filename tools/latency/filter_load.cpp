@@ -9,7 +9,8 @@
 
 #include "sim/world/baro_model.hpp"
 #include "sim/world/camera_trigger.hpp"
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
+#include "sim/world/imu_noise.hpp"
 #include "sim/world/imu_model.hpp"
 #include "sim/world/initial_estimate.hpp"
 #include "sim/world/keyframe_vo_sensor.hpp"
@@ -54,7 +55,7 @@ std::unique_ptr<FilterLoad> FilterLoad::create(const std::atomic<bool>& stop, do
   KeyframeVoSensor vo(vo_options, derive_seed(kSeed, 102));
   BaroModel baro(BaroOptions{}, derive_seed(kSeed, 103));
 
-  load->options_.imu = filter_imu_noise(imu_noise);
+  load->options_.imu = estimation::imu_noise_densities(imu_noise);
   load->options_.camera = vo_options.extrinsics;
   load->options_.odometry[0].line = trigger_options.line;
   load->options_.odometry[0].max_delay_s = kVoDelayS + 1.0 / kTriggerHz + 0.05;

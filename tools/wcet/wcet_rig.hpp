@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/world/filter_imu_noise.hpp"
+#include "rt_core/estimation/imu_noise_densities.hpp"
 #include "sim/world/imu_noise.hpp"
 #include "rt_core/estimation/lr_ins.hpp"
 
@@ -56,7 +56,7 @@ class WcetRig {
 
   /// `imu_per_cycle`: IMU samples in one prediction interval (10: filter at 100 Hz).
   explicit WcetRig(int imu_per_cycle) : imu_per_cycle_(imu_per_cycle) {
-    options_.imu = sim::filter_imu_noise(sim::ImuNoise::adis16407());
+    options_.imu = estimation::imu_noise_densities(sim::ImuNoise::adis16407());
     options_.camera.p_body_cam = Eigen::Vector3d(0.10, -0.03, 0.05);
     options_.camera.q_body_cam =
         Eigen::Quaterniond(Eigen::AngleAxisd(-0.5 * M_PI, Eigen::Vector3d::UnitZ()) *

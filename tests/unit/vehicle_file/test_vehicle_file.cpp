@@ -418,7 +418,7 @@ TEST(VehicleBoardCheck, ReportsTheErrorsOfTheVehicleFileABoardNames) {
   BoardText vehicle = shipped_text();
   const int line = vehicle.set("takeoff_landing", "takeoff_height_m", "-1");
   p.write_file("boards/vehicles/thesis-quadrotor.toml", vehicle.str());
-  fs::remove(p.root() / "boards/vehicles/test.toml");  // the board reader tests' placeholder
+  fs::remove(p.root() / "boards/vehicles/test.toml");  // the vehicle file the test board names
   BoardText board;
   board.set("board", "vehicle", quoted("../vehicles/thesis-quadrotor.toml"));
   const fs::path dir = p.write_board("t", board.str());
