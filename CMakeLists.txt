@@ -33,6 +33,15 @@ find_package(CycloneDDS REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+# The companion's vision (stereo, rectification, calibration files) and the
+# rendered cameras of the simulator.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
+find_package(yaml-cpp REQUIRED)
+
+# Real sensor data beside the repository (README "Data"); tests that read it
+# skip with a message when it is absent.
+set(NAVBOX_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the large real-sensor datasets (middlebury/, euroc/)")
 
 # The rooms, from the bottom up (README "Layout"; tools/check_layers.py).
 add_subdirectory(hal)

@@ -20,6 +20,14 @@ packages=(
   python3
   python3-matplotlib
   binutils
+  libopencv-dev
+  libyaml-cpp-dev
+  libtinyobjloader-dev
+  libegl-dev
+  libopengl-dev
+  libgl-dev
+  libegl-mesa0
+  libgl1-mesa-dri
 )
 
 missing=()
