@@ -16,3 +16,4 @@ add_library(navbox_hal_linux STATIC
   posix_rt_thread.cpp)
 target_link_libraries(navbox_hal_linux PUBLIC navbox_hal Threads::Threads)
 navbox_target_defaults(navbox_hal_linux)
+add_subdirectory(v4l2)
