@@ -1,0 +1,6 @@
+# navbox_stereo_source: recorded stereo sequences (EuRoC / ASL layout) for
+# replay through the stereo daemon.
+add_library(navbox_stereo_source STATIC euroc_stereo_dataset.cpp)
+target_include_directories(navbox_stereo_source PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(navbox_stereo_source PUBLIC opencv_core PRIVATE opencv_imgcodecs)
+navbox_target_defaults(navbox_stereo_source)
