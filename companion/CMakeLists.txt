@@ -1,2 +1,3 @@
 # Companion daemons (Linux, not RT).
 add_subdirectory(vo)
+add_subdirectory(stereo)

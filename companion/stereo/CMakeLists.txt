@@ -1,0 +1,11 @@
+# The stereo daemon's room: the SGM matcher (sgm/) and navbox-stereo.
+add_subdirectory(sgm)
+
+add_library(navbox_stereo_io STATIC pfm_io.cpp grey_image_file.cpp)
+target_link_libraries(navbox_stereo_io PUBLIC navbox_stereo_sgm ${OpenCV_LIBS})
+target_include_directories(navbox_stereo_io PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+navbox_target_defaults(navbox_stereo_io)
+
+add_executable(navbox-stereo main.cpp match_command.cpp)
+target_link_libraries(navbox-stereo PRIVATE navbox_stereo_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+navbox_target_defaults(navbox-stereo)
