@@ -7,3 +7,12 @@ target_link_libraries(navbox-bench-ud PRIVATE navbox_rt_core benchmark::benchmar
 if(COMMAND navbox_target_defaults)
   navbox_target_defaults(navbox-bench-ud)
 endif()
+
+# navbox-bench-stereo: the SGM matcher beside OpenCV StereoSGBM (HH, SGBM,
+# 3WAY) at 752x480, 128 disparities (a timing table, not a test):
+#   build/ci/tests/bench/navbox-bench-stereo --repeat 10 --threads 2 --json out/stereo_bench.json
+add_executable(navbox-bench-stereo bench_stereo.cpp)
+target_link_libraries(navbox-bench-stereo PRIVATE navbox_stereo_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(navbox-bench-stereo PRIVATE NAVBOX_STEREO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+navbox_target_defaults(navbox-bench-stereo)
+add_test(NAME StereoBenchSmoke COMMAND navbox-bench-stereo --repeat 1 --threads 1 --disparities 64)

@@ -35,21 +35,23 @@ class PathSweeps {
 
   /// Before each frame: no row has been reached by either sweep.
   void reset_rows();
-  /// Runs one sweep: direction +1 downward, -1 upward. Returns the time
-  /// spent in the rows' winner-takes-all and left–right check, in ns.
-  std::int64_t run(int direction, const SweepFrame& frame);
+  struct SweepTimes {
+    std::int64_t horizontal_ns = 0;  // the rows' left-to-right and right-to-left paths
+    std::int64_t winner_ns = 0;      // the rows' winner-takes-all and left–right check
+  };
+  /// Runs one sweep: direction +1 downward, -1 upward.
+  SweepTimes run(int direction, const SweepFrame& frame);
 
  private:
   struct Scratch {
-    std::vector<std::int16_t> rows;  // 6 path rows: previous and current of 3 paths
-    std::vector<int> mins;           // 6 × width: min_d of each path row's pixels
-    std::vector<std::int16_t> horizontal;  // 2 pixels' path costs
+    std::vector<std::uint8_t> rows;   // path rows: diagonal and straight ×2 (previous, current), anti-diagonal ×1
+    std::vector<std::uint8_t> mins;   // the same rows' per-pixel minima
+    std::vector<std::uint8_t> horizontal;  // 2 pixels' path costs of a horizontal path
     std::vector<std::int16_t> right_cost;  // disparities + width
     std::vector<std::int16_t> right_disparity;
   };
 
-  void finish_row(int y, const SweepFrame& frame, Scratch& s);
-  int horizontal_path(int y, int direction, const SweepFrame& frame, Scratch& s);
+  void finish_row(int y, const SweepFrame& frame, Scratch& s, SweepTimes& times);
 
   int width_px_;
   int height_px_;
@@ -58,8 +60,9 @@ class PathSweeps {
   SgmOptions options_;
   SgmKernels kernels_;
   WinnerRules rules_;
-  std::int16_t p2_of_step_[256];
-  std::vector<std::int16_t> zero_path_;
+  PathRowParams path_params_;
+  std::uint8_t p2_of_step_[256];
+  std::vector<std::uint8_t> zero_path_;
   Scratch scratch_[2];
   std::unique_ptr<std::atomic<int>[]> row_state_;
 };

@@ -20,7 +20,8 @@ struct SgmKernels {
   SimdPath path = SimdPath::kScalar;
   CensusRowsFn census_rows = nullptr;
   MatchingCostRowFn matching_cost_row = nullptr;
-  AggregateStepFn aggregate_step = nullptr;
+  SweepRowFn sweep_row = nullptr;
+  HorizontalPathsFn horizontal_paths = nullptr;
   SelectRowFn select_row = nullptr;
 };
 

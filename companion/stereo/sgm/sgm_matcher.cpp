@@ -70,16 +70,16 @@ MatchStatus SgmMatcher::match(const GreyImageView& left, const GreyImageView& ri
 
   sweeps_.reset_rows();
   const SweepFrame frame{left, cost_.data(), sums_.data(), disparity};
-  std::int64_t finish_ns[2] = {0, 0};
-  int sweep_threads = 1;
+  PathSweeps::SweepTimes sweep_times[2];
   auto sweep = [&](int index, int count) {
     if (count == 1) {
-      finish_ns[0] = sweeps_.run(+1, frame) + sweeps_.run(-1, frame);
+      sweep_times[0] = sweeps_.run(+1, frame);
+      sweep_times[1] = sweeps_.run(-1, frame);
     } else if (index < 2) {
-      finish_ns[index] = sweeps_.run(index == 0 ? +1 : -1, frame);
+      sweep_times[index] = sweeps_.run(index == 0 ? +1 : -1, frame);
     }
   };
-  if (pool_.threads() > 1) sweep_threads = 2;
+  const int sweep_threads = std::min(pool_.threads(), 2);
   pool_.run(sweep);
   const auto t3 = Clock::now();
 
@@ -90,7 +90,8 @@ MatchStatus SgmMatcher::match(const GreyImageView& left, const GreyImageView& ri
   const double sweep_ms = ms_between(t2, t3);
   times_.census_ms = ms_between(t0, t1);
   times_.cost_ms = ms_between(t1, t2);
-  times_.wta_lr_ms = std::min(sweep_ms, static_cast<double>(finish_ns[0] + finish_ns[1]) * 1e-6 / sweep_threads);
+  const double winner_ns = static_cast<double>(sweep_times[0].winner_ns + sweep_times[1].winner_ns);
+  times_.wta_lr_ms = std::min(sweep_ms, winner_ns * 1e-6 / sweep_threads);
   times_.aggregation_ms = sweep_ms - times_.wta_lr_ms;
   times_.segment_ms = ms_between(t3, t4);
   times_.total_ms = ms_between(t0, t4);

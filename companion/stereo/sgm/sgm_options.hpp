@@ -32,8 +32,8 @@ struct SgmOptions {
   SimdPath simd = SimdPath::kAuto;
 };
 
-/// Largest p2_base: keeps the sum of 8 path costs inside int16.
-inline constexpr int kMaxP2Base = 3000;
+/// Largest p2_base: keeps every path cost inside 8 bits (64 + 191 = 255).
+inline constexpr int kMaxP2Base = 191;
 /// Largest disparity count of the matcher.
 inline constexpr int kMaxDisparities = 256;
 

@@ -1,7 +1,7 @@
 // Winner-takes-all over the aggregated costs S(p, d) of one row, in every
 // SIMD path with the same rules:
 //  * the left disparity is the smallest d with the least S among d ≤ x (the
-//    caller fills S(x, d > x) with kPathCostGuard: mask_unreachable());
+//    caller fills S(x, d > x) with kSumGuard: mask_unreachable());
 //  * uniqueness: invalid when some d further than 1 px from the winner has
 //    S(d) · (100 - u) < S_min · 100;
 //  * sub-pixel: the parabola through S(d-1), S(d), S(d+1), in 1/16 px with
@@ -10,16 +10,18 @@
 //    right pixel xr the smallest d with the least S(xr + d, d) (x ascending,
 //    strict less). right_cost and right_disparity are valid from index
 //    -disparities to width - 1 (entries below 0 are scratch), initialized by
-//    the caller to kPathCostGuard and -1.
+//    the caller to kSumGuard and -1.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 
 #include "companion/stereo/sgm/image_view.hpp"
-#include "companion/stereo/sgm/path_aggregation.hpp"
 
 namespace navbox::stereo {
+
+/// Above any aggregated cost (8 paths of at most 255).
+inline constexpr std::int16_t kSumGuard = 0x7fff;
 
 struct WinnerRules {
   int uniqueness_percent = 10;
@@ -40,10 +42,10 @@ void select_row_avx2(std::int16_t* sums, int width_px, int disparities, const Wi
                      std::int16_t* disparity_x16, std::int16_t* right_cost,
                      std::int16_t* right_disparity);
 
-/// S(x, d) = kPathCostGuard for d > x (no right pixel there).
+/// S(x, d) = kSumGuard for d > x (no right pixel there).
 inline void mask_unreachable(std::int16_t* sums, int width_px, int disparities) {
   for (int x = 0; x < std::min(width_px, disparities - 1); ++x) {
-    std::fill(sums + x * disparities + x + 1, sums + (x + 1) * disparities, kPathCostGuard);
+    std::fill(sums + x * disparities + x + 1, sums + (x + 1) * disparities, kSumGuard);
   }
 }
 
@@ -72,7 +74,7 @@ int least_cost_apart(std::int16_t* s, int disparities, int d_best, MinOf min_of)
   std::int16_t saved[3];
   for (int d = lo; d <= hi; ++d) {
     saved[d - lo] = s[d];
-    s[d] = kPathCostGuard;
+    s[d] = kSumGuard;
   }
   const int second = min_of(s);
   for (int d = lo; d <= hi; ++d) s[d] = saved[d - lo];

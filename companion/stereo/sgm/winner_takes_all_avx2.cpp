@@ -8,7 +8,7 @@ namespace navbox::stereo {
 namespace {
 
 inline int min_of(const std::int16_t* s, int disparities) {
-  __m256i m = _mm256_set1_epi16(kPathCostGuard);
+  __m256i m = _mm256_set1_epi16(kSumGuard);
   for (int d = 0; d < disparities; d += 16) {
     m = _mm256_min_epi16(m, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(s + d)));
   }

@@ -6,7 +6,7 @@ void select_row_scalar(std::int16_t* sums, int width_px, int disparities, const 
                        std::int16_t* disparity_x16, std::int16_t* right_cost,
                        std::int16_t* right_disparity) {
   const auto min_of = [disparities](const std::int16_t* s) {
-    int m = kPathCostGuard;
+    int m = kSumGuard;
     for (int d = 0; d < disparities; ++d) m = std::min(m, static_cast<int>(s[d]));
     return m;
   };

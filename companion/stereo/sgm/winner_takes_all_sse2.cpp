@@ -16,7 +16,7 @@ inline __m128i horizontal_min(__m128i v) {
 }
 
 inline int min_of(const std::int16_t* s, int disparities) {
-  __m128i m = _mm_set1_epi16(kPathCostGuard);
+  __m128i m = _mm_set1_epi16(kSumGuard);
   for (int d = 0; d < disparities; d += 8) {
     m = _mm_min_epi16(m, _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + d)));
   }

@@ -32,7 +32,7 @@ TEST(BadInput, MoreDisparitiesThanColumns) {
 
 TEST(BadInput, PenaltiesAndOptions) {
   EXPECT_NE(setup_error(64, 32, 16, {.p1 = 20, .p2_base = 10}).find("P1 < P2"), std::string::npos);
-  EXPECT_NE(setup_error(64, 32, 16, {.p2_base = 5000}).find("P2 <= 3000"), std::string::npos);
+  EXPECT_NE(setup_error(64, 32, 16, {.p2_base = 192}).find("P2 <= 191"), std::string::npos);
   EXPECT_NE(setup_error(64, 32, 16, {.uniqueness_percent = 100}).find("uniqueness"), std::string::npos);
   EXPECT_NE(setup_error(64, 32, 16, {.threads = 0}).find("threads"), std::string::npos);
   EXPECT_NE(setup_error(8, 4, 16).find("too small"), std::string::npos);

@@ -14,10 +14,11 @@
 namespace navbox::stereo::test {
 namespace {
 
-// Measured: see the printed table; bounds a little above.
-constexpr double kBad2AllBoundPercent = 100.0;
-constexpr double kBad1AllBoundPercent = 100.0;
-constexpr double kDensityBoundPercent = 0.0;
+// Measured with the default options: bad-2 all 18.22 %, bad-1 all 18.79 %,
+// density 83.81 % (OpenCV's best bad-2 all: 22.48 %, MODE_SGBM).
+constexpr double kBad2AllBoundPercent = 19.0;
+constexpr double kBad1AllBoundPercent = 19.5;
+constexpr double kDensityBoundPercent = 83.0;
 
 void print_row(const char* name, const DisparityScores& s) {
   std::printf("%-14s bad-1 all %6.2f %%  bad-2 all %6.2f %%  bad-1 valid %6.2f %%  bad-2 valid %6.2f %%  density %6.2f %%\n",

@@ -42,30 +42,82 @@ TEST(SimdAgreement, CensusAndMatchingCostEqualScalar) {
   }
 }
 
-TEST(SimdAgreement, PathStepEqualsScalar) {
-  constexpr int kD = 48;
-  std::mt19937 rng(3);
-  std::uniform_int_distribution<int> path_cost(0, 3000), cost(0, 64), p2(11, 3000);
-  for (int trial = 0; trial < 200; ++trial) {
-    std::vector<std::int16_t> prev(path_stride(kD), kPathCostGuard);
-    int prev_min = kPathCostGuard;
-    for (int d = 0; d < kD; ++d) {
-      prev[kPathOffset + d] = static_cast<std::int16_t>(path_cost(rng));
-      prev_min = std::min<int>(prev_min, prev[kPathOffset + d]);
+// Random previous path rows (each pixel with its true minimum), costs and
+// intensities; 48 disparities exercise AVX2's last 16-wide block.
+struct RandomSweepRow {
+  static constexpr int kW = 37;
+  static constexpr int kD = 48;
+  std::vector<std::uint8_t> prev[3], cost, image, image_prev, zero, p2_of_step;
+  std::vector<std::uint8_t> prev_min[3];
+
+  explicit RandomSweepRow(std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> byte(0, 255), c(0, 64);
+    const int stride = path_stride(kD);
+    for (int k = 0; k < 3; ++k) {
+      prev[k].assign(static_cast<std::size_t>(kW * stride), kPathCostGuard);
+      prev_min[k].assign(kW, 255);
+      for (int x = 0; x < kW; ++x) {
+        for (int d = 0; d < kD; ++d) {
+          const auto v = static_cast<std::uint8_t>(byte(rng));
+          prev[k][static_cast<std::size_t>(x * stride + kPathOffset + d)] = v;
+          prev_min[k][x] = std::min(prev_min[k][x], v);
+        }
+      }
     }
-    std::vector<std::uint8_t> c(kD);
-    for (auto& v : c) v = static_cast<std::uint8_t>(cost(rng));
-    const int penalty2 = p2(rng);
-    std::vector<std::int16_t> cur_ref(path_stride(kD), kPathCostGuard), sum_ref(kD, 100);
-    const int min_ref = aggregate_step_scalar(prev.data() + kPathOffset, prev_min, c.data(), 10, penalty2, kD,
-                                              cur_ref.data() + kPathOffset, sum_ref.data());
-    for (SimdPath p : vector_paths()) {
-      std::vector<std::int16_t> cur(path_stride(kD), kPathCostGuard), sum(kD, 100);
-      const int m = sgm_kernels(p).aggregate_step(prev.data() + kPathOffset, prev_min, c.data(), 10, penalty2,
-                                                  kD, cur.data() + kPathOffset, sum.data());
-      ASSERT_EQ(m, min_ref) << simd_path_name(p);
-      ASSERT_EQ(cur, cur_ref) << simd_path_name(p);
-      ASSERT_EQ(sum, sum_ref) << simd_path_name(p);
+    for (int i = 0; i < kW * kD; ++i) cost.push_back(static_cast<std::uint8_t>(c(rng)));
+    for (int x = 0; x < kW; ++x) {
+      image.push_back(static_cast<std::uint8_t>(byte(rng)));
+      image_prev.push_back(static_cast<std::uint8_t>(byte(rng)));
+    }
+    zero.assign(static_cast<std::size_t>(stride), kPathCostGuard);
+    std::fill_n(zero.begin() + kPathOffset, kD, std::uint8_t{0});
+    for (int g = 0; g < 256; ++g) p2_of_step.push_back(static_cast<std::uint8_t>(std::max(11, 191 / (g + 1))));
+  }
+
+  struct Result {
+    std::vector<std::uint8_t> cur[3], cur_min[3];
+    std::vector<std::int16_t> sum;
+    bool operator==(const Result&) const = default;
+  };
+
+  Result run(const SgmKernels& k, bool first_write, bool first_row) const {
+    const int stride = path_stride(kD);
+    const PathRowParams params{kW, kD, 10, p2_of_step.data(), zero.data() + kPathOffset};
+    Result r;
+    SweepRow row;
+    row.cost = cost.data();
+    row.image = image.data();
+    row.image_prev = first_row ? nullptr : image_prev.data();
+    for (int i = 0; i < 3; ++i) {
+      r.cur[i].assign(static_cast<std::size_t>(kW * stride), kPathCostGuard);
+      r.cur_min[i].assign(kW, 0);
+      row.prev[i] = prev[i].data() + kPathOffset;
+      row.prev_min[i] = prev_min[i].data();
+      row.cur[i] = r.cur[i].data() + kPathOffset;
+      row.cur_min[i] = r.cur_min[i].data();
+    }
+    r.sum.assign(kW * kD, 7);
+    row.sum = r.sum.data();
+    row.first_write = first_write;
+    k.sweep_row(row, params);
+    std::vector<std::uint8_t> scratch(static_cast<std::size_t>(2 * stride), kPathCostGuard);
+    k.horizontal_paths(cost.data(), image.data(), scratch.data(), r.sum.data(), params);
+    return r;
+  }
+};
+
+TEST(SimdAgreement, PathRowsEqualScalar) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    const RandomSweepRow input(seed);
+    for (bool first_write : {false, true}) {
+      for (bool first_row : {false, true}) {
+        const auto ref = input.run(sgm_kernels(SimdPath::kScalar), first_write, first_row);
+        for (SimdPath p : vector_paths()) {
+          ASSERT_TRUE(input.run(sgm_kernels(p), first_write, first_row) == ref)
+              << simd_path_name(p) << " seed " << seed << " first_write " << first_write;
+        }
+      }
     }
   }
 }
