@@ -3,6 +3,7 @@
 add_subdirectory(sgm)
 add_subdirectory(calibration)
 add_subdirectory(source)
+add_subdirectory(matcher)
 
 add_library(navbox_stereo_io STATIC pfm_io.cpp grey_image_file.cpp)
 target_link_libraries(navbox_stereo_io PUBLIC navbox_stereo_sgm ${OpenCV_LIBS})
