@@ -1,9 +1,11 @@
 # The stereo daemon's room: the SGM matcher (sgm/), calibration and
-# rectification (calibration/), frame sources (source/) and navbox-stereo.
+# rectification (calibration/), frame sources (source/), the FPGA-host
+# boundary's backends (matcher/, offload/) and navbox-stereo.
 add_subdirectory(sgm)
 add_subdirectory(calibration)
 add_subdirectory(source)
 add_subdirectory(matcher)
+add_subdirectory(offload)
 
 add_library(navbox_stereo_io STATIC pfm_io.cpp grey_image_file.cpp)
 target_link_libraries(navbox_stereo_io PUBLIC navbox_stereo_sgm ${OpenCV_LIBS})

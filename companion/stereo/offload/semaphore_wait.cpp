@@ -1,0 +1,26 @@
+#include "companion/stereo/offload/semaphore_wait.hpp"
+
+#include <cerrno>
+#include <ctime>
+
+namespace navbox::stereo::offload {
+
+std::int64_t monotonic_now_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return std::int64_t{now.tv_sec} * 1'000'000'000 + now.tv_nsec;
+}
+
+SemaphoreWait wait_semaphore(sem_t& semaphore, std::int64_t timeout_ns) {
+  if (timeout_ns <= 0) {
+    if (sem_trywait(&semaphore) == 0) return SemaphoreWait::kPosted;
+    return errno == EINTR ? SemaphoreWait::kInterrupted : SemaphoreWait::kTimeout;
+  }
+  const std::int64_t deadline_ns = monotonic_now_ns() + timeout_ns;
+  const timespec deadline{static_cast<time_t>(deadline_ns / 1'000'000'000),
+                          static_cast<long>(deadline_ns % 1'000'000'000)};
+  if (sem_clockwait(&semaphore, CLOCK_MONOTONIC, &deadline) == 0) return SemaphoreWait::kPosted;
+  return errno == EINTR ? SemaphoreWait::kInterrupted : SemaphoreWait::kTimeout;
+}
+
+}  // namespace navbox::stereo::offload
