@@ -30,3 +30,21 @@ target_link_libraries(navbox-test-stereo-sgm PRIVATE navbox_stereo_io navbox_all
 target_compile_definitions(navbox-test-stereo-sgm PRIVATE NAVBOX_STEREO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 navbox_target_defaults(navbox-test-stereo-sgm)
 gtest_discover_tests(navbox-test-stereo-sgm DISCOVERY_TIMEOUT 60)
+
+# navbox-test-stereo-offload: the offload backend of the FPGA-host boundary
+# against navbox-stereo-accel of this build (equality with the CPU backend,
+# the double-buffered pipeline, an accelerator that dies, teardown).
+add_executable(navbox-test-stereo-offload
+  test_offload_accelerator_down.cpp
+  test_offload_equality.cpp
+  test_offload_pipeline.cpp)
+target_link_libraries(navbox-test-stereo-offload PRIVATE navbox_stereo_offload navbox_stereo_io navbox_stereo_calibration
+                                                         navbox_stereo_source navbox_alloc_counter GTest::gtest_main)
+target_compile_definitions(navbox-test-stereo-offload PRIVATE
+  NAVBOX_STEREO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  NAVBOX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  NAVBOX_SHARED_DATA_DIR="${NAVBOX_SHARED_DATA_DIR}"
+  NAVBOX_STEREO_ACCEL_PATH="$<TARGET_FILE:navbox-stereo-accel>")
+add_dependencies(navbox-test-stereo-offload navbox-stereo-accel)
+navbox_target_defaults(navbox-test-stereo-offload)
+gtest_discover_tests(navbox-test-stereo-offload DISCOVERY_TIMEOUT 60)
