@@ -9,7 +9,8 @@
 
 namespace navbox::stereo::offload {
 
-AcceleratorLoop::AcceleratorLoop(OffloadRegion& region, const volatile std::sig_atomic_t& stop_requested)
+AcceleratorLoop::AcceleratorLoop(OffloadRegion& region,
+                                 const volatile std::sig_atomic_t& stop_requested)
     : region_(region),
       stop_requested_(stop_requested),
       host_pid_(static_cast<pid_t>(region.header.host_pid)),
@@ -29,7 +30,8 @@ LoopEnd AcceleratorLoop::run(std::int64_t host_check_ms) {
     Slot& slot = region_.slots[slot_index];
     for (;;) {
       if (stop_requested_ != 0) return LoopEnd::kStopRequested;
-      if (region_.header.host_closing.load(std::memory_order_acquire) != 0) return LoopEnd::kHostClosing;
+      if (region_.header.host_closing.load(std::memory_order_acquire) != 0)
+        return LoopEnd::kHostClosing;
       if (wait_semaphore(slot.control.submitted, host_check_ns) == SemaphoreWait::kPosted) break;
       if (!host_present()) return LoopEnd::kHostGone;
     }

@@ -59,16 +59,22 @@ void report_ready(RegionHeader& header, AcceleratorState state, const std::strin
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "navbox-stereo-accel: the stereo matcher in the FPGA card's place. Attaches to the stereo daemon's "
-      "shared-memory region, matches each rectified pair the daemon submits into one of its two slots "
-      "(census 9x7, Hamming cost, 8-path aggregation, winner-takes-all, left-right check; the daemon runs the "
-      "small-segment filter) and exits when the daemon closes the region or goes away, or on SIGTERM. "
+      "navbox-stereo-accel: the stereo matcher in the FPGA card's place. Attaches to the stereo "
+      "daemon's "
+      "shared-memory region, matches each rectified pair the daemon submits into one of its two "
+      "slots "
+      "(census 9x7, Hamming cost, 8-path aggregation, winner-takes-all, left-right check; the "
+      "daemon runs the "
+      "small-segment filter) and exits when the daemon closes the region or goes away, or on "
+      "SIGTERM. "
       "Started by the daemon's offload backend, not by hand."};
   std::string region_name;
   std::int64_t host_check_ms = 100;
-  app.add_option("--region", region_name, "name of the POSIX shared-memory region (shm_open), e.g. /navbox-stereo-1")
+  app.add_option("--region", region_name,
+                 "name of the POSIX shared-memory region (shm_open), e.g. /navbox-stereo-1")
       ->required();
-  app.add_option("--host-check-ms", host_check_ms, "how often to look for the host while idle, in ms")
+  app.add_option("--host-check-ms", host_check_ms,
+                 "how often to look for the host while idle, in ms")
       ->check(CLI::Range(1, 10'000))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -88,7 +94,8 @@ int main(int argc, char** argv) {
   auto& region = *std::launder(static_cast<OffloadRegion*>(mapping->data()));
 
   std::unique_ptr<AcceleratorLoop> loop;
-  block_stop_signals(true);  // the matcher's worker threads inherit the mask: stops reach this thread
+  block_stop_signals(
+      true);  // the matcher's worker threads inherit the mask: stops reach this thread
   try {
     loop = std::make_unique<AcceleratorLoop>(region, stop_requested);
   } catch (const std::exception& error) {

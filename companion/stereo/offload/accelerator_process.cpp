@@ -22,7 +22,8 @@ struct SpawnAttributes {
     posix_spawnattr_init(&attributes);
     sigset_t defaults;
     sigemptyset(&defaults);
-    for (int signal_number : {SIGTERM, SIGINT, SIGPIPE, SIGCHLD}) sigaddset(&defaults, signal_number);
+    for (int signal_number : {SIGTERM, SIGINT, SIGPIPE, SIGCHLD})
+      sigaddset(&defaults, signal_number);
     posix_spawnattr_setsigdefault(&attributes, &defaults);
     sigset_t empty;
     sigemptyset(&empty);
@@ -54,7 +55,8 @@ std::string program_beside_running_executable(std::string_view program_name) {
 
 AcceleratorProcess::~AcceleratorProcess() { stop(2000); }
 
-void AcceleratorProcess::start(const std::string& program, const std::vector<std::string>& arguments) {
+void AcceleratorProcess::start(const std::string& program,
+                               const std::vector<std::string>& arguments) {
   if (pid_ > 0) stop(2000);
   std::vector<char*> argv;
   argv.reserve(arguments.size() + 2);
@@ -63,8 +65,10 @@ void AcceleratorProcess::start(const std::string& program, const std::vector<std
   argv.push_back(nullptr);
   const SpawnAttributes spawn_attributes;
   pid_t child = -1;
-  const int error = posix_spawn(&child, program.c_str(), nullptr, &spawn_attributes.attributes, argv.data(), environ);
-  if (error != 0) throw std::system_error(error, std::generic_category(), "posix_spawn of " + program);
+  const int error = posix_spawn(&child, program.c_str(), nullptr, &spawn_attributes.attributes,
+                                argv.data(), environ);
+  if (error != 0)
+    throw std::system_error(error, std::generic_category(), "posix_spawn of " + program);
   pid_ = child;
   ended_ = false;
   wait_status_ = 0;

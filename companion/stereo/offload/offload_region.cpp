@@ -28,12 +28,14 @@ std::string check_window_fit(int used_width_px, int used_height_px) {
   if (used_width_px <= kWindowWidthPx && used_height_px <= kWindowHeightPx) return {};
   return "a " + std::to_string(used_width_px) + "x" + std::to_string(used_height_px) +
          " px pair does not fit the accelerator's " + std::to_string(kWindowWidthPx) + "x" +
-         std::to_string(kWindowHeightPx) + " px input window: crop or scale the rectified images to at most " +
-         std::to_string(kWindowWidthPx) + "x" + std::to_string(kWindowHeightPx) + " px, or use the cpu backend";
+         std::to_string(kWindowHeightPx) +
+         " px input window: crop or scale the rectified images to at most " +
+         std::to_string(kWindowWidthPx) + "x" + std::to_string(kWindowHeightPx) +
+         " px, or use the cpu backend";
 }
 
-OffloadRegion* initialise_region(void* memory, int used_width_px, int used_height_px, int disparities,
-                                 const SgmOptions& options, pid_t host_pid) {
+OffloadRegion* initialise_region(void* memory, int used_width_px, int used_height_px,
+                                 int disparities, const SgmOptions& options, pid_t host_pid) {
   auto* region = new (memory) OffloadRegion;
   RegionHeader& h = region->header;
   h.magic = kRegionMagic;
@@ -68,10 +70,13 @@ void destroy_region_semaphores(OffloadRegion& region) {
 }
 
 std::string check_region(const void* memory, std::size_t mapped_bytes) {
-  if (mapped_bytes < sizeof(RegionHeader)) return "the shared-memory region is smaller than its header";
+  if (mapped_bytes < sizeof(RegionHeader))
+    return "the shared-memory region is smaller than its header";
   const auto& h = static_cast<const OffloadRegion*>(memory)->header;
-  if (h.magic != kRegionMagic) return "the shared-memory region is not a stereo offload region (wrong magic)";
-  if (h.version != kRegionVersion || h.region_bytes != sizeof(OffloadRegion) || mapped_bytes < sizeof(OffloadRegion)) {
+  if (h.magic != kRegionMagic)
+    return "the shared-memory region is not a stereo offload region (wrong magic)";
+  if (h.version != kRegionVersion || h.region_bytes != sizeof(OffloadRegion) ||
+      mapped_bytes < sizeof(OffloadRegion)) {
     return "the shared-memory region has layout version " + std::to_string(h.version) + " and " +
            std::to_string(h.region_bytes) + " bytes; this navbox-stereo-accel expects version " +
            std::to_string(kRegionVersion) + " and " + std::to_string(sizeof(OffloadRegion)) +

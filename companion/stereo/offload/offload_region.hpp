@@ -31,7 +31,8 @@ namespace navbox::stereo::offload {
 
 inline constexpr int kWindowWidthPx = 1024;
 inline constexpr int kWindowHeightPx = 508;
-inline constexpr std::size_t kWindowPixels = std::size_t{kWindowWidthPx} * std::size_t{kWindowHeightPx};
+inline constexpr std::size_t kWindowPixels =
+    std::size_t{kWindowWidthPx} * std::size_t{kWindowHeightPx};
 inline constexpr int kSlotCount = 2;
 inline constexpr std::uint64_t kRegionMagic = 0x444c464f5842564eull;  // "NVBXOFLD" little-endian
 inline constexpr std::uint32_t kRegionVersion = 1;
@@ -96,7 +97,8 @@ struct OffloadRegion {
   Slot slots[kSlotCount];
 };
 
-static_assert(std::atomic<SlotState>::is_always_lock_free && std::atomic<std::int32_t>::is_always_lock_free,
+static_assert(std::atomic<SlotState>::is_always_lock_free &&
+                  std::atomic<std::int32_t>::is_always_lock_free,
               "the region's atomics are shared between processes and must be lock-free");
 static_assert(sizeof(OffloadRegion) < (std::size_t{1} << 32), "region_bytes is 32 bit");
 
@@ -106,8 +108,8 @@ static_assert(sizeof(OffloadRegion) < (std::size_t{1} << 32), "region_bytes is 3
 
 /// Lays the header and the slots out in fresh memory of sizeof(OffloadRegion)
 /// bytes and creates the semaphores (host, once per region).
-OffloadRegion* initialise_region(void* memory, int used_width_px, int used_height_px, int disparities,
-                                 const SgmOptions& options, pid_t host_pid);
+OffloadRegion* initialise_region(void* memory, int used_width_px, int used_height_px,
+                                 int disparities, const SgmOptions& options, pid_t host_pid);
 /// Free slots, state kStarting and fresh semaphores for a new card process;
 /// only while no card process is attached.
 void reset_for_new_accelerator(OffloadRegion& region);
@@ -122,10 +124,12 @@ void destroy_region_semaphores(OffloadRegion& region);
 /// The card's matcher options: segment filter off.
 [[nodiscard]] SgmOptions card_sgm_options(const CardOptions& options);
 
-[[nodiscard]] inline GreyImageView window_view(const std::uint8_t* window, int width_px, int height_px) {
+[[nodiscard]] inline GreyImageView window_view(const std::uint8_t* window, int width_px,
+                                               int height_px) {
   return {window, width_px, height_px, kWindowWidthPx};
 }
-[[nodiscard]] inline DisparityX16View window_view(std::int16_t* window, int width_px, int height_px) {
+[[nodiscard]] inline DisparityX16View window_view(std::int16_t* window, int width_px,
+                                                  int height_px) {
   return {window, width_px, height_px, kWindowWidthPx};
 }
 

@@ -37,44 +37,51 @@ void copy_into_window(const GreyImageView& from, std::uint8_t* window) {
 
 void copy_out_of_window(const std::int16_t* window, const DisparityX16View& to) {
   for (int y = 0; y < to.height_px; ++y) {
-    std::memcpy(to.row(y), window + std::size_t(y) * kWindowWidthPx, std::size_t(to.width_px) * sizeof(std::int16_t));
+    std::memcpy(to.row(y), window + std::size_t(y) * kWindowWidthPx,
+                std::size_t(to.width_px) * sizeof(std::int16_t));
   }
 }
 
 std::string fresh_region_name() {
   static std::atomic<unsigned> regions_made{0};
-  return "/navbox-stereo-offload-" + std::to_string(getpid()) + "-" + std::to_string(regions_made++);
+  return "/navbox-stereo-offload-" + std::to_string(getpid()) + "-" +
+         std::to_string(regions_made++);
 }
 
 /// The region's name once the size, the options and the program are fine.
-std::string checked_region_name(int width_px, int height_px, int disparities, const SgmOptions& options,
-                                const std::string& accelerator_path) {
+std::string checked_region_name(int width_px, int height_px, int disparities,
+                                const SgmOptions& options, const std::string& accelerator_path) {
   if (const std::string error = check_window_fit(width_px, height_px); !error.empty()) {
     throw std::invalid_argument("offload backend: " + error);
   }
-  if (const std::string error = check_sgm_setup(width_px, height_px, disparities, options); !error.empty()) {
+  if (const std::string error = check_sgm_setup(width_px, height_px, disparities, options);
+      !error.empty()) {
     throw std::invalid_argument("offload backend: " + error);
   }
   if (accelerator_path.empty() || access(accelerator_path.c_str(), X_OK) != 0) {
-    throw std::invalid_argument("offload backend: no executable navbox-stereo-accel at '" + accelerator_path +
-                                "': build the navbox-stereo-accel target beside the daemon or give its path");
+    throw std::invalid_argument(
+        "offload backend: no executable navbox-stereo-accel at '" + accelerator_path +
+        "': build the navbox-stereo-accel target beside the daemon or give its path");
   }
   return fresh_region_name();
 }
 
 }  // namespace
 
-OffloadSgmBackend::OffloadSgmBackend(int width_px, int height_px, int disparities, const SgmOptions& options,
-                                     OffloadOptions offload)
+OffloadSgmBackend::OffloadSgmBackend(int width_px, int height_px, int disparities,
+                                     const SgmOptions& options, OffloadOptions offload)
     : width_px_(width_px),
       height_px_(height_px),
       options_(options),
       offload_(std::move(offload)),
-      accelerator_path_(offload_.accelerator_path.empty() ? program_beside_running_executable("navbox-stereo-accel")
-                                                          : offload_.accelerator_path),
+      accelerator_path_(offload_.accelerator_path.empty()
+                            ? program_beside_running_executable("navbox-stereo-accel")
+                            : offload_.accelerator_path),
       mapping_(SharedMemoryMapping::create(
-          checked_region_name(width_px, height_px, disparities, options, accelerator_path_), sizeof(OffloadRegion))),
-      region_(initialise_region(mapping_.data(), width_px, height_px, disparities, options, getpid())),
+          checked_region_name(width_px, height_px, disparities, options, accelerator_path_),
+          sizeof(OffloadRegion))),
+      region_(
+          initialise_region(mapping_.data(), width_px, height_px, disparities, options, getpid())),
       segment_filter_(width_px, height_px) {
   if (std::string failure = start_accelerator(); !failure.empty()) {
     destroy_region_semaphores(*region_);
@@ -100,10 +107,12 @@ std::string OffloadSgmBackend::start_accelerator() {
     const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
     if (wait_semaphore(header.accelerator_ready, std::min(remaining_ns, kLivenessSliceNs)) ==
         SemaphoreWait::kPosted) {
-      if (header.accelerator_state.load(std::memory_order_acquire) == AcceleratorState::kReady) return {};
+      if (header.accelerator_state.load(std::memory_order_acquire) == AcceleratorState::kReady)
+        return {};
       accelerator_.stop(offload_.stop_grace_ms);
       return "navbox-stereo-accel could not build its matcher: " +
-             std::string(header.accelerator_error, strnlen(header.accelerator_error, sizeof header.accelerator_error));
+             std::string(header.accelerator_error,
+                         strnlen(header.accelerator_error, sizeof header.accelerator_error));
     }
     if (!accelerator_.running()) {
       return "navbox-stereo-accel ended (" + accelerator_.end_description() +
@@ -111,7 +120,8 @@ std::string OffloadSgmBackend::start_accelerator() {
     }
     if (remaining_ns <= 0) {
       accelerator_.stop(offload_.stop_grace_ms);
-      return "navbox-stereo-accel was not ready within " + std::to_string(offload_.start_timeout_ms) + " ms";
+      return "navbox-stereo-accel was not ready within " +
+             std::to_string(offload_.start_timeout_ms) + " ms";
     }
   }
 }
@@ -163,8 +173,8 @@ BackendStatus OffloadSgmBackend::submit(const RectifiedPair& pair) {
   slot.control.trigger_seq = pair.trigger_seq;
   slot.control.exposure_start_ns = pair.exposure_start_ns;
   slot.control.state.store(SlotState::kSubmitted, std::memory_order_release);
-  pairs_in_flight_[static_cast<std::size_t>(next_submit_slot_)] = {pair.trigger_seq, pair.exposure_start_ns,
-                                                                   submitted_ns};
+  pairs_in_flight_[static_cast<std::size_t>(next_submit_slot_)] = {
+      pair.trigger_seq, pair.exposure_start_ns, submitted_ns};
   sem_post(&slot.control.submitted);
   next_submit_slot_ = (next_submit_slot_ + 1) % kSlotCount;
   ++in_flight_;
@@ -180,7 +190,8 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
   const std::int64_t deadline_ns = monotonic_now_ns() + timeout_ns;
   for (;;) {
     const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
-    if (wait_semaphore(slot.control.matched, std::min(remaining_ns, kLivenessSliceNs)) == SemaphoreWait::kPosted) {
+    if (wait_semaphore(slot.control.matched, std::min(remaining_ns, kLivenessSliceNs)) ==
+        SemaphoreWait::kPosted) {
       break;
     }
     if (!accelerator_alive()) return BackendStatus::kDown;
@@ -189,7 +200,8 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
   const PairInFlight& expected = pairs_in_flight_[static_cast<std::size_t>(next_collect_slot_)];
   if (slot.control.state.load(std::memory_order_acquire) != SlotState::kMatched ||
       slot.control.matched_trigger_seq != expected.trigger_seq) {
-    // The card answered for another pair than the host gave it: nothing in this slot can be trusted.
+    // The card answered for another pair than the host gave it: nothing in this slot can be
+    // trusted.
     accelerator_.stop(offload_.stop_grace_ms);
     mark_down();
     return BackendStatus::kDown;
@@ -197,7 +209,8 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
   copy_out_of_window(slot.disparity_window_x16, disparity);
   last_card_match_ms_ = static_cast<double>(slot.control.card_match_ns) * 1e-6;
   slot.control.state.store(SlotState::kFree, std::memory_order_release);
-  segment_filter_.apply(disparity, options_.segment_min_size_px, options_.segment_max_step_px * kDisparityScale);
+  segment_filter_.apply(disparity, options_.segment_min_size_px,
+                        options_.segment_max_step_px * kDisparityScale);
   stamp.trigger_seq = expected.trigger_seq;
   stamp.exposure_start_ns = expected.exposure_start_ns;
   stamp.match_ms = static_cast<double>(monotonic_now_ns() - expected.submitted_ns) * 1e-6;

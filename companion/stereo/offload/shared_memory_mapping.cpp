@@ -62,7 +62,8 @@ SharedMemoryMapping SharedMemoryMapping::attach(const std::string& name) {
   return SharedMemoryMapping(name, map_and_close(fd, bytes, name), bytes, false);
 }
 
-SharedMemoryMapping::SharedMemoryMapping(std::string name, void* data, std::size_t bytes, bool owns_name)
+SharedMemoryMapping::SharedMemoryMapping(std::string name, void* data, std::size_t bytes,
+                                         bool owns_name)
     : name_(std::move(name)), data_(data), bytes_(bytes), owns_name_(owns_name) {}
 
 SharedMemoryMapping::SharedMemoryMapping(SharedMemoryMapping&& other) noexcept

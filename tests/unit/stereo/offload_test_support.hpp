@@ -26,13 +26,17 @@ inline OffloadOptions accelerator_of_this_build() {
 }
 
 inline RectifiedPair pair_of(const cv::Mat& left, const cv::Mat& right, std::uint64_t trigger_seq) {
-  return {trigger_seq, static_cast<std::int64_t>(trigger_seq) * 50'000'000, grey_view(left), grey_view(right)};
+  return {trigger_seq, static_cast<std::int64_t>(trigger_seq) * 50'000'000, grey_view(left),
+          grey_view(right)};
 }
 
-inline cv::Mat disparity_image(const cv::Mat& like) { return cv::Mat(like.rows, like.cols, CV_16S, cv::Scalar(7)); }
+inline cv::Mat disparity_image(const cv::Mat& like) {
+  return cv::Mat(like.rows, like.cols, CV_16S, cv::Scalar(7));
+}
 
 /// The in-process backend's disparity of one pair (segment filter included).
-inline cv::Mat cpu_disparity(const cv::Mat& left, const cv::Mat& right, int disparities, const SgmOptions& options) {
+inline cv::Mat cpu_disparity(const cv::Mat& left, const cv::Mat& right, int disparities,
+                             const SgmOptions& options) {
   CpuSgmBackend cpu(left.cols, left.rows, disparities, options);
   cv::Mat d = disparity_image(left);
   DisparityStamp stamp;
@@ -59,7 +63,8 @@ inline bool process_ended(pid_t pid) {
   std::string line;
   std::getline(stat, line);
   const std::size_t close = line.rfind(')');
-  return close == std::string::npos || close + 2 >= line.size() || line[close + 2] == 'Z' || line[close + 2] == 'X';
+  return close == std::string::npos || close + 2 >= line.size() || line[close + 2] == 'Z' ||
+         line[close + 2] == 'X';
 }
 
 inline bool wait_until_ended(pid_t pid, std::chrono::milliseconds limit) {

@@ -4,7 +4,6 @@
 // The accelerator also leaves when SIGTERM asks it to and when its host
 // disappears without closing the region (it then removes the region's name).
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -101,7 +100,8 @@ TEST(OffloadAcceleratorDown, SigtermEndsTheAcceleratorCleanly) {
   ASSERT_EQ(kill(first, SIGTERM), 0);
   ASSERT_TRUE(wait_until_ended(first, milliseconds(2000)));
   EXPECT_EQ(f.backend.submit(pair_of(f.left, f.right, 2)), BackendStatus::kDown);
-  EXPECT_NE(f.backend.down_reason().find("exit status 0"), std::string::npos) << f.backend.down_reason();
+  EXPECT_NE(f.backend.down_reason().find("exit status 0"), std::string::npos)
+      << f.backend.down_reason();
   f.expect_matches_again(3);
 }
 
@@ -113,7 +113,8 @@ TEST(OffloadAcceleratorDown, AcceleratorLeavesAndRemovesTheRegionWhenItsHostDies
   if (host == 0) {
     // The host: start a backend, tell the parent its accelerator and region, die without teardown.
     close(report[0]);
-    auto* backend = new OffloadSgmBackend(kWidthPx, kHeightPx, kDisparities, {}, accelerator_of_this_build());
+    auto* backend =
+        new OffloadSgmBackend(kWidthPx, kHeightPx, kDisparities, {}, accelerator_of_this_build());
     const pid_t accelerator = backend->accelerator_pid();
     char name[128] = {};
     backend->region_name().copy(name, sizeof name - 1);
@@ -134,9 +135,11 @@ TEST(OffloadAcceleratorDown, AcceleratorLeavesAndRemovesTheRegionWhenItsHostDies
   ASSERT_TRUE(reported);
   ASSERT_TRUE(WIFEXITED(host_status) && WEXITSTATUS(host_status) == 0);
 
-  EXPECT_TRUE(wait_until_ended(accelerator, milliseconds(3000))) << "the accelerator outlived its host";
+  EXPECT_TRUE(wait_until_ended(accelerator, milliseconds(3000)))
+      << "the accelerator outlived its host";
   const auto until = Clock::now() + milliseconds(3000);
-  while (shared_memory_exists(name) && Clock::now() < until) std::this_thread::sleep_for(milliseconds(5));
+  while (shared_memory_exists(name) && Clock::now() < until)
+    std::this_thread::sleep_for(milliseconds(5));
   EXPECT_FALSE(shared_memory_exists(name)) << name << " is left in /dev/shm";
 }
 

@@ -32,15 +32,18 @@ Pair mirrored(const Pair& pair) {
 
 /// Submits every pair with two in flight, collects them oldest first and
 /// checks each disparity against the CPU backend's.
-void expect_equal_to_cpu(const std::vector<Pair>& pairs, int disparities, const SgmOptions& options) {
+void expect_equal_to_cpu(const std::vector<Pair>& pairs, int disparities,
+                         const SgmOptions& options) {
   const cv::Mat& first = pairs.front().left;
-  OffloadSgmBackend offload(first.cols, first.rows, disparities, options, accelerator_of_this_build());
+  OffloadSgmBackend offload(first.cols, first.rows, disparities, options,
+                            accelerator_of_this_build());
   std::vector<cv::Mat> out;
   std::size_t submitted = 0;
   while (out.size() < pairs.size()) {
     while (submitted < pairs.size() && offload.in_flight() < offload.pipeline_depth()) {
-      ASSERT_EQ(offload.submit(pair_of(pairs[submitted].left, pairs[submitted].right, 100 + submitted)),
-                BackendStatus::kOk);
+      ASSERT_EQ(
+          offload.submit(pair_of(pairs[submitted].left, pairs[submitted].right, 100 + submitted)),
+          BackendStatus::kOk);
       ++submitted;
     }
     cv::Mat d = disparity_image(first);
@@ -52,7 +55,8 @@ void expect_equal_to_cpu(const std::vector<Pair>& pairs, int disparities, const 
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const cv::Mat cpu = cpu_disparity(pairs[i].left, pairs[i].right, disparities, options);
     ASSERT_FALSE(cpu.empty());
-    EXPECT_GT(valid_pixels(cpu), cpu.rows * cpu.cols / 3) << "pair " << i << ": too few matches to compare";
+    EXPECT_GT(valid_pixels(cpu), cpu.rows * cpu.cols / 3)
+        << "pair " << i << ": too few matches to compare";
     EXPECT_EQ(pixels_differing(out[i], cpu), 0) << "pair " << i;
     // The right-most columns: where a padded window would differ first.
     const cv::Rect right_edge(cpu.cols - 16, 0, 16, cpu.rows);
@@ -69,7 +73,8 @@ TEST(OffloadEquality, MiddleburyConesEqualsCpuBackend) {
 
 TEST(OffloadEquality, RectifiedEurocPairsEqualCpuBackendOnTwoThreads) {
   const auto mav0 = testing::euroc_mav0();
-  if (mav0.empty()) GTEST_SKIP() << "no EuRoC excerpt at " << NAVBOX_SHARED_DATA_DIR << "/euroc/V1_01_micro";
+  if (mav0.empty())
+    GTEST_SKIP() << "no EuRoC excerpt at " << NAVBOX_SHARED_DATA_DIR << "/euroc/V1_01_micro";
   const StereoRectifier rectifier(read_euroc_calibration(mav0.string()));
   const EurocStereoDataset dataset(mav0.string());
   std::vector<Pair> pairs;
@@ -90,8 +95,13 @@ TEST(OffloadEquality, RectifiedEurocPairsEqualCpuBackendOnTwoThreads) {
 TEST(OffloadEquality, OddSizedTextureWithOtherOptionsEqualsCpuBackend) {
   const cv::Mat left = random_texture(333, 211, 5);
   const Pair pair{left, shifted_right_view(left, 11, 6)};
-  const SgmOptions options{.p1 = 8, .p2_base = 96, .uniqueness_percent = 5, .subpixel = false,
-                           .lr_max_diff_px = 2, .segment_min_size_px = 40, .segment_max_step_px = 2};
+  const SgmOptions options{.p1 = 8,
+                           .p2_base = 96,
+                           .uniqueness_percent = 5,
+                           .subpixel = false,
+                           .lr_max_diff_px = 2,
+                           .segment_min_size_px = 40,
+                           .segment_max_step_px = 2};
   expect_equal_to_cpu({pair, mirrored(pair), pair}, 48, options);
 }
 

@@ -4,7 +4,6 @@
 // allocation per frame on the host, and no shared memory or process left
 // behind.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <filesystem>
@@ -53,9 +52,11 @@ TEST(OffloadPipeline, CollectsOldestFirstWithItsTriggerSeq) {
 
   cv::Mat first = disparity_image(im.left_a), second = disparity_image(im.left_a);
   DisparityStamp stamp_first, stamp_second;
-  ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp_first, disparity_view(first)), BackendStatus::kOk);
+  ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp_first, disparity_view(first)),
+            BackendStatus::kOk);
   EXPECT_EQ(backend.in_flight(), 1);
-  ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp_second, disparity_view(second)), BackendStatus::kOk);
+  ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp_second, disparity_view(second)),
+            BackendStatus::kOk);
   EXPECT_EQ(stamp_first.trigger_seq, 41u);
   EXPECT_EQ(stamp_first.exposure_start_ns, 41 * 50'000'000);
   EXPECT_EQ(stamp_second.trigger_seq, 42u);
@@ -112,7 +113,8 @@ TEST(OffloadPipeline, WrongSizesAreRefused) {
   ASSERT_EQ(backend.submit(pair_of(im.left_a, im.right_a, 1)), BackendStatus::kOk);
   cv::Mat wrong = disparity_image(small);
   DisparityStamp stamp;
-  EXPECT_EQ(backend.collect(kFiveSecondsNs, stamp, disparity_view(wrong)), BackendStatus::kSizeMismatch);
+  EXPECT_EQ(backend.collect(kFiveSecondsNs, stamp, disparity_view(wrong)),
+            BackendStatus::kSizeMismatch);
   EXPECT_EQ(backend.in_flight(), 1);
   cv::Mat d = disparity_image(im.left_a);
   EXPECT_EQ(backend.collect(kFiveSecondsNs, stamp, disparity_view(d)), BackendStatus::kOk);
@@ -136,8 +138,10 @@ TEST(OffloadPipeline, ImagesLargerThanTheWindowAreRefusedAtConstruction) {
 TEST(OffloadPipeline, MissingAcceleratorProgramIsRefusedAtConstruction) {
   OffloadOptions options;
   options.accelerator_path = "/nonexistent/navbox-stereo-accel";
-  EXPECT_THROW(OffloadSgmBackend(kWidthPx, kHeightPx, kDisparities, {}, options), std::invalid_argument);
-  EXPECT_THROW(OffloadSgmBackend(kWidthPx, kHeightPx, 7, {}, accelerator_of_this_build()), std::invalid_argument);
+  EXPECT_THROW(OffloadSgmBackend(kWidthPx, kHeightPx, kDisparities, {}, options),
+               std::invalid_argument);
+  EXPECT_THROW(OffloadSgmBackend(kWidthPx, kHeightPx, 7, {}, accelerator_of_this_build()),
+               std::invalid_argument);
 }
 
 TEST(OffloadPipeline, SubmitAndCollectAllocateNothingOnTheHost) {
