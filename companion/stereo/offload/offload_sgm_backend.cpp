@@ -102,7 +102,7 @@ std::string OffloadSgmBackend::start_accelerator() {
     return error.what();
   }
   RegionHeader& header = region_->header;
-  const std::int64_t deadline_ns = monotonic_now_ns() + offload_.start_timeout_ms * 1'000'000;
+  const std::int64_t deadline_ns = monotonic_deadline_ns(offload_.start_timeout_ms * 1'000'000);
   for (;;) {
     const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
     if (wait_semaphore(header.accelerator_ready, std::min(remaining_ns, kLivenessSliceNs)) ==
@@ -187,7 +187,7 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
   if (in_flight_ == 0) return BackendStatus::kEmpty;
   if (!has_size(disparity, width_px_, height_px_)) return BackendStatus::kSizeMismatch;
   Slot& slot = region_->slots[next_collect_slot_];
-  const std::int64_t deadline_ns = monotonic_now_ns() + timeout_ns;
+  const std::int64_t deadline_ns = monotonic_deadline_ns(timeout_ns);
   for (;;) {
     const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
     if (wait_semaphore(slot.control.matched, std::min(remaining_ns, kLivenessSliceNs)) ==

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <ctime>
+#include <limits>
 
 namespace navbox::stereo::offload {
 
@@ -11,12 +12,19 @@ std::int64_t monotonic_now_ns() {
   return std::int64_t{now.tv_sec} * 1'000'000'000 + now.tv_nsec;
 }
 
+std::int64_t monotonic_deadline_ns(std::int64_t timeout_ns) {
+  const std::int64_t now_ns = monotonic_now_ns();
+  return timeout_ns > std::numeric_limits<std::int64_t>::max() - now_ns
+             ? std::numeric_limits<std::int64_t>::max()
+             : now_ns + timeout_ns;
+}
+
 SemaphoreWait wait_semaphore(sem_t& semaphore, std::int64_t timeout_ns) {
   if (timeout_ns <= 0) {
     if (sem_trywait(&semaphore) == 0) return SemaphoreWait::kPosted;
     return errno == EINTR ? SemaphoreWait::kInterrupted : SemaphoreWait::kTimeout;
   }
-  const std::int64_t deadline_ns = monotonic_now_ns() + timeout_ns;
+  const std::int64_t deadline_ns = monotonic_deadline_ns(timeout_ns);
   const timespec deadline{static_cast<time_t>(deadline_ns / 1'000'000'000),
                           static_cast<long>(deadline_ns % 1'000'000'000)};
   if (sem_clockwait(&semaphore, CLOCK_MONOTONIC, &deadline) == 0) return SemaphoreWait::kPosted;

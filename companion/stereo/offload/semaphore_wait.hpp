@@ -21,4 +21,7 @@ enum class SemaphoreWait {
 /// Nanoseconds on CLOCK_MONOTONIC.
 [[nodiscard]] std::int64_t monotonic_now_ns();
 
+/// monotonic_now_ns() + timeout_ns, saturated (a timeout of INT64_MAX waits for ever).
+[[nodiscard]] std::int64_t monotonic_deadline_ns(std::int64_t timeout_ns);
+
 }  // namespace navbox::stereo::offload

@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "rt_core/executive/allocation_counter.hpp"
 #include "tests/unit/stereo/offload_test_support.hpp"
@@ -80,8 +81,9 @@ TEST(OffloadPipeline, BusyAtDepthAndEmptyWithNothingInFlight) {
   ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp, disparity_view(d)), BackendStatus::kOk);
   EXPECT_EQ(stamp.trigger_seq, 1u);
   ASSERT_EQ(backend.submit(pair_of(im.left_a, im.right_a, 3)), BackendStatus::kOk);
-  for (std::uint64_t seq : {2u, 3u}) {
-    ASSERT_EQ(backend.collect(kFiveSecondsNs, stamp, disparity_view(d)), BackendStatus::kOk);
+  for (std::uint64_t seq : {2u, 3u}) {  // the longest timeout there is: wait until it is matched
+    ASSERT_EQ(backend.collect(std::numeric_limits<std::int64_t>::max(), stamp, disparity_view(d)),
+              BackendStatus::kOk);
     EXPECT_EQ(stamp.trigger_seq, seq);
   }
   EXPECT_EQ(backend.collect(0, stamp, disparity_view(d)), BackendStatus::kEmpty);
