@@ -146,6 +146,19 @@ TEST(OffloadPipeline, MissingAcceleratorProgramIsRefusedAtConstruction) {
                std::invalid_argument);
 }
 
+TEST(OffloadPipeline, AnAcceleratorThatEndsBeforeReadyFailsConstruction) {
+  const int regions_before = regions_of_this_process();
+  OffloadOptions options;
+  options.accelerator_path = "/bin/false";
+  try {
+    OffloadSgmBackend backend(kWidthPx, kHeightPx, kDisparities, {}, options);
+    ADD_FAILURE() << "a backend without an accelerator was built";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("exit status 1"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(regions_of_this_process(), regions_before);
+}
+
 TEST(OffloadPipeline, SubmitAndCollectAllocateNothingOnTheHost) {
   const Images im;
   OffloadSgmBackend backend = make_backend();
