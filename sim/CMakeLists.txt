@@ -2,6 +2,6 @@
 # world, the vehicle, the missions, the simulated devices behind the mock
 # ports, the pc-sim hardware under navbox-rt's process (navbox-rt-sim) and the
 # virtual-time simulations (navbox-sim). Nothing in the product uses it.
-foreach(room world vehicle mission devices pc_sim plots scenarios)
+foreach(room world vehicle mission devices pc_sim plots scenarios render scenes)
   add_subdirectory(${room})
 endforeach()
