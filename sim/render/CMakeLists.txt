@@ -9,6 +9,7 @@ add_library(navbox_sim_render STATIC
   depth_resampling.cpp
   distortion_remap.cpp
   egl_offscreen_context.cpp
+  gaussian_quantiles.cpp
   gl_api.cpp
   gl_framebuffer.cpp
   gl_scene_mesh.cpp

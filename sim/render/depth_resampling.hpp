@@ -1,9 +1,11 @@
 // Ground-truth depth of the depth view (stereo_render_layout.hpp) from the
-// left render's depth buffer: each depth-view pixel takes the nearest render
-// pixel (depth is not interpolated across edges) and converts its window
-// depth to z along the depth view's optical axis [m]; +inf where nothing was
-// hit. With the default depth view (the undistorted left camera) and render
-// scale 1 the pixels coincide and the depth is exact.
+// left render's depth buffer, as z along the depth view's optical axis [m],
+// +inf where nothing was hit. Window depth (near/z) is affine across the
+// screen on a plane, so a depth-view ray between four render pixels of one
+// plane (d00 + d11 = d01 + d10) takes their bilinear interpolation — exact
+// on planes; across an edge or a crease it takes the nearest render pixel
+// (depth is never blended between surfaces). With the default depth view
+// (the undistorted left camera) and render scale 1 the pixels coincide.
 #pragma once
 
 #include <cstdint>
@@ -24,10 +26,13 @@ class DepthResampling {
 
  private:
   struct Sample {
-    std::int32_t offset;  ///< render pixel in the source
-    float factor;         ///< z_depth_view = factor · z_left_render
+    std::int32_t offset;  ///< top-left of the four render pixels around the ray
+    float ax, ay;         ///< position between them
+    std::int32_t nearest; ///< offset of the nearest of the four
+    float factor;         ///< z_depth_view = factor · z_left_render, along the ray
   };
   std::vector<Sample> samples_;
+  int stride_;
   float near_m_;
 };
 

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                "(16-bit millimetres, z along the undistorted left camera's optical axis, 0: nothing hit)"};
   std::string scene, rig_file = NAVBOX_DEFAULT_CAMERA_RIG, pose = "0,0,1,0", blur_to, out_dir = ".";
   std::vector<std::string> euroc;
-  double exposure_ms = 5.0, gain = 255.0 / 10000.0, render_scale = 1.0;
+  double exposure_ms = 5.0, gain = 255.0 / 10000.0, render_scale = navbox::sim::StereoRendererOptions{}.render_scale;
   int sub_exposures = 8;
   std::uint64_t seed = 1, seq = 0;
   bool no_noise = false;

@@ -5,15 +5,15 @@
 // digitized with the gain [DN per electron], rounded and clipped to 0…255.
 // The mean grey value is radiance · flux · exposure · gain; its variance
 // gain² · (λ + σ_read²) (+ 1/12 of rounding). Noise is deterministic: each
-// frame's draws are seeded from (seed, trigger seq, camera).
+// frame's draws are seeded from (seed, trigger seq, camera); the variates
+// come from gaussian_quantiles.hpp.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <random>
 
-#include "sim/world/unit_normal.hpp"
+#include "sim/render/gaussian_quantiles.hpp"
 
 namespace navbox::sim {
 
@@ -31,7 +31,9 @@ struct ExposureSettings {
 
 class SensorNoise {
  public:
-  SensorNoise(const SensorNoiseModel& model, std::uint64_t seed) : model_(model), seed_(seed) {}
+  SensorNoise(const SensorNoiseModel& model, std::uint64_t seed) : model_(model), seed_(seed) {
+    static_cast<void>(GaussianQuantiles::table());  // built here, not in the first exposure
+  }
 
   /// radiance: rendered values (255 = radiance 1); out may be radiance.
   /// camera: 0 left, 1 right (an independent stream each).
@@ -48,8 +50,7 @@ class SensorNoise {
  private:
   SensorNoiseModel model_;
   std::uint64_t seed_;
-  std::mt19937_64 engine_;
-  UnitNormal unit_normal_;
+  GaussianQuantiles normal_;
   std::array<float, 256> mean_dn_{}, sigma_dn_{};
 };
 

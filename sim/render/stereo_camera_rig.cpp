@@ -110,7 +110,8 @@ StereoCameraRig read_stereo_rig(const std::filesystem::path& rig_yaml) {
   const YAML::Node root = parse(rig_yaml);
   if (!root["left"] || !root["right"]) fail(rig_yaml, "needs a 'left' and a 'right' camera");
   try {
-    return rig_of(camera_of(root["left"], rig_yaml), camera_of(root["right"], rig_yaml));
+    const SensorCamera left = camera_of(root["left"], rig_yaml);  // left first: its errors first
+    return rig_of(left, camera_of(root["right"], rig_yaml));
   } catch (const YAML::Exception& e) {
     fail(rig_yaml, std::string("a key has the wrong type: ") + e.what());
   }
@@ -118,7 +119,8 @@ StereoCameraRig read_stereo_rig(const std::filesystem::path& rig_yaml) {
 
 StereoCameraRig read_euroc_stereo_rig(const std::filesystem::path& left_sensor_yaml,
                                       const std::filesystem::path& right_sensor_yaml) {
-  return rig_of(read_euroc_camera(left_sensor_yaml), read_euroc_camera(right_sensor_yaml));
+  const SensorCamera left = read_euroc_camera(left_sensor_yaml);
+  return rig_of(left, read_euroc_camera(right_sensor_yaml));
 }
 
 }  // namespace navbox::sim

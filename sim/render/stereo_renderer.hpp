@@ -34,8 +34,14 @@
 namespace navbox::sim {
 
 struct StereoRendererOptions {
-  double render_scale = 1.0;     ///< undistorted render focal / camera focal
-  float max_anisotropy = 4.0F;   ///< texture filtering; ≤ 1: trilinear only
+  /// Undistorted render focal / camera focal. 0.75 draws the VI-Sensor pair in
+  /// about half the pixels of 1.0 (its barrel distortion needs a render ~1.4×
+  /// wider than the image at scale 1): a stereo exposure within 20 ms on one
+  /// core, at 3/4 of the camera's resolution in the image centre (where the
+  /// lens is sharpest; towards the edges the distortion compresses the image
+  /// and the render out-samples it). 1.0: full sharpness, ~2× the draw time.
+  double render_scale = 0.75;
+  float max_anisotropy = 1.0F;   ///< > 1: anisotropic texture filtering (llvmpipe: ~3× the draw time); ≤ 1: trilinear
   double near_m = 0.05;          ///< nearest distance drawn
   SensorNoiseModel sensor;
   std::uint64_t noise_seed = 1;
