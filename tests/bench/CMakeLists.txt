@@ -9,7 +9,7 @@ if(COMMAND navbox_target_defaults)
 endif()
 
 # Rendered stereo cameras (sim/render): one exposure of the room on one core.
-#   build/ci/tests/bench/navbox-bench-render            (LP_NUM_THREADS=1 unless set)
+#   build/ci/tests/bench/navbox-bench-render    (one core: LP_NUM_THREADS=0 unless set)
 add_executable(navbox-bench-render bench_render.cpp)
 target_link_libraries(navbox-bench-render PRIVATE navbox_sim_render benchmark::benchmark)
 target_compile_definitions(navbox-bench-render PRIVATE NAVBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes"

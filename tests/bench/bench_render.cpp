@@ -4,10 +4,13 @@
 // the two distortion maps, the sensor noise of both images, the depth
 // conversion; and an exposure with motion blur (8 sub-renders).
 //
-// The figure for one core is with LP_NUM_THREADS=1 (llvmpipe rasterizes on
-// the calling thread only), which this program sets unless the environment
-// names another count; LIBGL_ALWAYS_SOFTWARE=1 likewise. Table by default,
-// JSON with --benchmark_format=json.
+// The figure for one core is with LP_NUM_THREADS=0: llvmpipe rasterizes on
+// the calling thread, so the CPU column is the exposure's whole cost even on
+// a loaded machine (with LP_NUM_THREADS=1 one rasterizer thread does the
+// drawing while the caller waits: also one core, but the CPU column misses
+// it). This program sets 0 unless the environment names a count (run with
+// LP_NUM_THREADS=$(nproc) for llvmpipe's default), and LIBGL_ALWAYS_SOFTWARE=1.
+// Table by default, JSON with --benchmark_format=json.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -128,7 +131,7 @@ BENCHMARK(BM_DistortionRemapOneImage)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  setenv("LP_NUM_THREADS", "1", 0);
+  setenv("LP_NUM_THREADS", "0", 0);
   setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
   benchmark::Initialize(&argc, argv);
