@@ -32,3 +32,13 @@ add_dependencies(navbox-bench-stereo-backends navbox-stereo-accel)
 navbox_target_defaults(navbox-bench-stereo-backends)
 add_test(NAME StereoBackendsBenchSmoke
          COMMAND navbox-bench-stereo-backends --pairs 4 --width 160 --height 96 --disparities 32 --threads 1 2)
+
+# Rendered stereo cameras (sim/render): one exposure of the room on one core.
+#   build/ci/tests/bench/navbox-bench-render    (one core: LP_NUM_THREADS=0 unless set)
+add_executable(navbox-bench-render bench_render.cpp)
+target_link_libraries(navbox-bench-render PRIVATE navbox_sim_render benchmark::benchmark)
+target_compile_definitions(navbox-bench-render PRIVATE NAVBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes"
+                           NAVBOX_CAMERA_RIG_FILE="${PROJECT_SOURCE_DIR}/sim/render/vi_sensor_rig.yaml")
+if(COMMAND navbox_target_defaults)
+  navbox_target_defaults(navbox-bench-render)
+endif()
