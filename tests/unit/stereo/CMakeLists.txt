@@ -48,3 +48,18 @@ target_compile_definitions(navbox-test-stereo-offload PRIVATE
 add_dependencies(navbox-test-stereo-offload navbox-stereo-accel)
 navbox_target_defaults(navbox-test-stereo-offload)
 gtest_discover_tests(navbox-test-stereo-offload DISCOVERY_TIMEOUT 60)
+
+# navbox-test-stereo-rendered: the pipeline on the rendered world — the
+# VI-Sensor pair rendered by sim/render in the shipped scenes, rectified and
+# matched, against the renderer's depth in the rectified left geometry.
+add_executable(navbox-test-stereo-rendered
+  test_rectified_depth_view.cpp
+  test_rendered_stereo.cpp)
+target_link_libraries(navbox-test-stereo-rendered PRIVATE navbox_sim_render navbox_sim_world navbox_stereo_calibration
+                                                          navbox_stereo_io GTest::gtest_main)
+target_compile_definitions(navbox-test-stereo-rendered PRIVATE NAVBOX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+                                                               NAVBOX_SHARED_DATA_DIR="${NAVBOX_SHARED_DATA_DIR}"
+                                                               NAVBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
+navbox_target_defaults(navbox-test-stereo-rendered)
+gtest_discover_tests(navbox-test-stereo-rendered DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DISABLE=true")
