@@ -19,13 +19,15 @@
 namespace navbox::stereo::test {
 
 /// CV_32F, +inf where z_rect is +inf.
-inline cv::Mat disparity_truth_px(const sim::DepthImage& z_rect_m, double fx_rect_px, double baseline_m) {
+inline cv::Mat disparity_truth_px(const sim::DepthImage& z_rect_m, double fx_rect_px,
+                                  double baseline_m) {
   cv::Mat d(z_rect_m.height_px, z_rect_m.width_px, CV_32F);
   for (int v = 0; v < d.rows; ++v) {
     for (int u = 0; u < d.cols; ++u) {
       const double z = z_rect_m.at(u, v);
-      d.at<float>(v, u) = std::isfinite(z) && z > 0.0 ? static_cast<float>(fx_rect_px * baseline_m / z)
-                                                      : std::numeric_limits<float>::infinity();
+      d.at<float>(v, u) = std::isfinite(z) && z > 0.0
+                              ? static_cast<float>(fx_rect_px * baseline_m / z)
+                              : std::numeric_limits<float>::infinity();
     }
   }
   return d;
@@ -50,17 +52,19 @@ inline cv::Mat right_occlusion_mask(const cv::Mat& d_true_px) {
 }
 
 struct RenderedDisparityScores {
-  long scored_px = 0;          ///< pixels scored (see the top of this file)
-  long occluded_px = 0;        ///< left out as hidden from the right camera (finite truth, x ≥ disparities)
-  double density = 0.0;        ///< % of scored pixels with a valid estimate
-  double bad1_valid = 0.0;     ///< % of valid estimates with |d − d_true| > 1 px
-  double bad2_valid = 0.0;     ///< … > 2 px
-  double bad1_all = 0.0;       ///< % of scored pixels invalid or with |d − d_true| > 1 px
+  long scored_px = 0;  ///< pixels scored (see the top of this file)
+  long occluded_px =
+      0;  ///< left out as hidden from the right camera (finite truth, x ≥ disparities)
+  double density = 0.0;            ///< % of scored pixels with a valid estimate
+  double bad1_valid = 0.0;         ///< % of valid estimates with |d − d_true| > 1 px
+  double bad2_valid = 0.0;         ///< … > 2 px
+  double bad1_all = 0.0;           ///< % of scored pixels invalid or with |d − d_true| > 1 px
   double mean_abs_error_px = 0.0;  ///< over the valid estimates
 };
 
 /// disparity_px: CV_32F, +inf where invalid (disparity_x16_to_float).
-inline RenderedDisparityScores score_rendered_disparity(const cv::Mat& disparity_px, const cv::Mat& d_true_px,
+inline RenderedDisparityScores score_rendered_disparity(const cv::Mat& disparity_px,
+                                                        const cv::Mat& d_true_px,
                                                         const cv::Mat& occluded, int disparities) {
   RenderedDisparityScores s;
   long valid = 0, bad1 = 0, bad2 = 0;
@@ -84,7 +88,9 @@ inline RenderedDisparityScores score_rendered_disparity(const cv::Mat& disparity
     }
   }
   if (s.scored_px == 0) return s;
-  const auto percent = [](long part, long whole) { return 100.0 * static_cast<double>(part) / static_cast<double>(whole); };
+  const auto percent = [](long part, long whole) {
+    return 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+  };
   s.density = percent(valid, s.scored_px);
   s.bad1_all = percent(bad1 + (s.scored_px - valid), s.scored_px);
   if (valid > 0) {

@@ -28,8 +28,12 @@ inline const std::string kCam1SensorYaml = testing::fixture("euroc_cam1_sensor.y
 inline sim::DepthView rectified_left_depth_view(const StereoRectifier& rectifier) {
   const cv::Matx34d& p1 = rectifier.P1();
   sim::DepthView view;
-  view.view = {.fx_px = p1(0, 0), .fy_px = p1(1, 1), .cx_px = p1(0, 2), .cy_px = p1(1, 2),
-               .width_px = rectifier.image_size().width, .height_px = rectifier.image_size().height};
+  view.view = {.fx_px = p1(0, 0),
+               .fy_px = p1(1, 1),
+               .cx_px = p1(0, 2),
+               .cy_px = p1(1, 2),
+               .width_px = rectifier.image_size().width,
+               .height_px = rectifier.image_size().height};
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) view.R_depth_left(i, j) = rectifier.R_rect0_cam0()(i, j);
   }
@@ -46,12 +50,15 @@ class RenderedViSensorPair {
   static constexpr int kDisparities = 128;
 
   /// Throws sim::RenderUnavailable where there is no offscreen OpenGL.
-  explicit RenderedViSensorPair(const sim::SceneMesh& scene, const sim::StereoRendererOptions& render_options = {})
+  explicit RenderedViSensorPair(const sim::SceneMesh& scene,
+                                const sim::StereoRendererOptions& render_options = {})
       : rectifier_(read_euroc_sensor_yaml(kCam0SensorYaml, kCam1SensorYaml)),
-        renderer_(std::make_unique<sim::StereoRenderer>(sim::read_euroc_stereo_rig(kCam0SensorYaml, kCam1SensorYaml),
-                                                        scene, with_rectified_depth(render_options))),
+        renderer_(std::make_unique<sim::StereoRenderer>(
+            sim::read_euroc_stereo_rig(kCam0SensorYaml, kCam1SensorYaml), scene,
+            with_rectified_depth(render_options))),
         frame_(renderer_->make_frame()),
-        matcher_(rectifier_.image_size().width, rectifier_.image_size().height, kDisparities, SgmOptions{}),
+        matcher_(rectifier_.image_size().width, rectifier_.image_size().height, kDisparities,
+                 SgmOptions{}),
         left_rect_(rectifier_.image_size(), CV_8UC1),
         right_rect_(rectifier_.image_size(), CV_8UC1),
         disparity_x16_(rectifier_.image_size(), CV_16S),
@@ -69,7 +76,8 @@ class RenderedViSensorPair {
     rectifier_.rectify_left(raw(frame_.left), left_rect_);
     rectifier_.rectify_right(raw(frame_.right), right_rect_);
     const auto t2 = Clock::now();
-    const MatchStatus status = matcher_.match(grey_view(left_rect_), grey_view(right_rect_), disparity_view(disparity_x16_));
+    const MatchStatus status = matcher_.match(grey_view(left_rect_), grey_view(right_rect_),
+                                              disparity_view(disparity_x16_));
     const auto t3 = Clock::now();
     if (status != MatchStatus::kOk) throw std::runtime_error(describe(status));
     disparity_x16_to_float(disparity_view(disparity_x16_), disparity_px_.ptr<float>(0),
@@ -87,6 +95,7 @@ class RenderedViSensorPair {
   /// CV_32F disparity of the left rectified view [px], +inf where invalid.
   [[nodiscard]] const cv::Mat& disparity_px() const { return disparity_px_; }
   [[nodiscard]] const PairTimes& last_times() const { return times_; }
+  [[nodiscard]] SimdPath simd_path() const { return matcher_.simd_path(); }
 
  private:
   sim::StereoRendererOptions with_rectified_depth(sim::StereoRendererOptions o) const {

@@ -31,10 +31,12 @@ double plane_z_depth_m(const sim::DepthView& d, double u, double v) {
 sim::SceneMesh plane_scene(const Eigen::Isometry3d& T_nav_cam) {
   sim::SceneMesh m = sim::test::white_mesh();
   const auto on_plane = [&](double x, double y) {
-    const double z = (kPlaneOffsetM - kPlaneNormalCam.x() * x - kPlaneNormalCam.y() * y) / kPlaneNormalCam.z();
+    const double z =
+        (kPlaneOffsetM - kPlaneNormalCam.x() * x - kPlaneNormalCam.y() * y) / kPlaneNormalCam.z();
     return Eigen::Vector3d(T_nav_cam * Eigen::Vector3d(x, y, z));
   };
-  sim::test::add_quad(m, on_plane(-5, -3.5), on_plane(5, -3.5), on_plane(5, 3.5), on_plane(-5, 3.5));
+  sim::test::add_quad(m, on_plane(-5, -3.5), on_plane(5, -3.5), on_plane(5, 3.5),
+                      on_plane(-5, 3.5));
   return m;
 }
 
@@ -45,7 +47,8 @@ sim::StereoRendererOptions depth_view_options(const sim::DepthView& view) {
   return o;
 }
 
-/// Checks the rendered depth at a grid of pixels against the closed form; returns the pixels checked.
+/// Checks the rendered depth at a grid of pixels against the closed form; returns the pixels
+/// checked.
 int expect_plane_depth(const sim::DepthView& view, const sim::DepthImage& depth) {
   int checked = 0;
   for (int v = 20; v < view.view.height_px; v += 40) {
@@ -63,7 +66,8 @@ const Eigen::Isometry3d kTNavCam = sim::test::camera_pose_for_body({0, 0, 1}, 0.
 TEST(RectifiedDepthView, TiltedPlaneHasItsClosedFormDepthAtEveryRectifiedPixel) {
   const StereoRectifier rectifier(read_euroc_sensor_yaml(kCam0SensorYaml, kCam1SensorYaml));
   const sim::DepthView view = rectified_left_depth_view(rectifier);
-  ASSERT_GT(Eigen::AngleAxisd(view.R_depth_left).angle(), 1e-3);  // a real rotation, not the identity
+  ASSERT_GT(Eigen::AngleAxisd(view.R_depth_left).angle(),
+            1e-3);  // a real rotation, not the identity
   const sim::StereoCameraRig rig = sim::read_euroc_stereo_rig(kCam0SensorYaml, kCam1SensorYaml);
   NAVBOX_RENDERER_OR_SKIP(renderer, rig, plane_scene(kTNavCam), depth_view_options(view));
   sim::StereoFrame f = renderer->make_frame();
@@ -78,7 +82,12 @@ TEST(RectifiedDepthView, LargeRotationAndOtherIntrinsicsFollowTheView) {
   // transposed rotation or a swapped axis moves the expected depth by
   // several centimetres on this plane.
   sim::DepthView view;
-  view.view = {.fx_px = 400.0, .fy_px = 410.0, .cx_px = 360.0, .cy_px = 230.0, .width_px = 700, .height_px = 440};
+  view.view = {.fx_px = 400.0,
+               .fy_px = 410.0,
+               .cx_px = 360.0,
+               .cy_px = 230.0,
+               .width_px = 700,
+               .height_px = 440};
   view.R_depth_left = (Eigen::AngleAxisd(6.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
                        Eigen::AngleAxisd(4.0 * M_PI / 180.0, Eigen::Vector3d::UnitX()))
                           .toRotationMatrix();
@@ -96,7 +105,8 @@ TEST(RectifiedDepthView, LargeRotationAndOtherIntrinsicsFollowTheView) {
 double depth_at(const sim::DepthImage& d, const cv::Point2d& p) {
   const int u0 = static_cast<int>(std::floor(p.x)), v0 = static_cast<int>(std::floor(p.y));
   const double a = p.x - u0, b = p.y - v0;
-  return (1 - b) * ((1 - a) * d.at(u0, v0) + a * d.at(u0 + 1, v0)) + b * ((1 - a) * d.at(u0, v0 + 1) + a * d.at(u0 + 1, v0 + 1));
+  return (1 - b) * ((1 - a) * d.at(u0, v0) + a * d.at(u0 + 1, v0)) +
+         b * ((1 - a) * d.at(u0, v0 + 1) + a * d.at(u0 + 1, v0 + 1));
 }
 
 TEST(RectifiedDepthView, PointsOnTheirRectifiedPixelHaveTheirRectifiedDepth) {
@@ -116,12 +126,14 @@ TEST(RectifiedDepthView, PointsOnTheirRectifiedPixelHaveTheirRectifiedDepth) {
       const Eigen::Vector3d p_cam0_m = z * Eigen::Vector3d(x, y, 1.0);
       const Eigen::Vector2d raw = rig.left.project(p_cam0_m);
       const cv::Point2d rect = rectifier.rectify_point_left({raw.x(), raw.y()});
-      const cv::Vec3d p_rect0 = rectifier.R_rect0_cam0() * cv::Vec3d(p_cam0_m.x(), p_cam0_m.y(), p_cam0_m.z());
+      const cv::Vec3d p_rect0 =
+          rectifier.R_rect0_cam0() * cv::Vec3d(p_cam0_m.x(), p_cam0_m.y(), p_cam0_m.z());
       ASSERT_GT(rect.x, 0.0);
       ASSERT_LT(rect.x, f.depth_left_m.width_px - 1.0);
       ASSERT_GT(rect.y, 0.0);
       ASSERT_LT(rect.y, f.depth_left_m.height_px - 1.0);
-      EXPECT_NEAR(depth_at(f.depth_left_m, rect), p_rect0[2], 1e-4 * p_rect0[2]) << "point " << p_cam0_m.transpose();
+      EXPECT_NEAR(depth_at(f.depth_left_m, rect), p_rect0[2], 1e-4 * p_rect0[2])
+          << "point " << p_cam0_m.transpose();
       ++checked;
     }
   }
