@@ -25,6 +25,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(NavboxWarnings)
 include(NavboxSanitizers)
+include(NavboxExecutables)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -51,6 +52,13 @@ add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(companion)
 add_subdirectory(tools)
+
+# navbox-product: every executable of the rooms above (daemons, tools, the
+# simulator), none of the tests'.
+foreach(room hal drivers rt_core messages sim companion tools)
+  navbox_collect_executables(${CMAKE_CURRENT_SOURCE_DIR}/${room} product)
+endforeach()
+navbox_executables_target(navbox-product product)
 
 if(NAVBOX_BUILD_TESTS)
   enable_testing()

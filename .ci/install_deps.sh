@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake
   g++
-  make
+  ninja-build
   libeigen3-dev
   libgtest-dev
   libgmock-dev
@@ -28,6 +28,9 @@ packages=(
   libgl-dev
   libegl-mesa0
   libgl1-mesa-dri
+  g++-aarch64-linux-gnu
+  g++-arm-linux-gnueabihf
+  qemu-user
 )
 
 missing=()

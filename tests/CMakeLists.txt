@@ -9,6 +9,7 @@ function(navbox_test_room dir)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
     set_property(DIRECTORY ${dir} PROPERTY LABELS ${ARGN})
+    navbox_collect_executables(${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${ARGN})
   endif()
 endfunction()
 
@@ -33,7 +34,14 @@ navbox_test_room(rt rt)
 navbox_test_room(latency tools)
 navbox_test_room(wcet tools)
 navbox_test_room(layers layers)
+navbox_test_room(cross cross)
 
 # The UD filter's usage example (rt_core/math/examples): built and run.
 add_subdirectory(${PROJECT_SOURCE_DIR}/rt_core/math/examples ${CMAKE_CURRENT_BINARY_DIR}/examples/ud)
 set_property(DIRECTORY ${PROJECT_SOURCE_DIR}/rt_core/math/examples PROPERTY LABELS unit)
+navbox_collect_executables(${PROJECT_SOURCE_DIR}/rt_core/math/examples unit)
+
+# navbox-tests-<label>: every executable of the label's folders.
+foreach(label unit executive tools bench scenario integration rt layers cross)
+  navbox_executables_target(navbox-tests-${label} ${label})
+endforeach()

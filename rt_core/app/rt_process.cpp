@@ -43,7 +43,8 @@ namespace lx = hal::linux_port;
 std::atomic<bool> g_signalled{false};
 void on_signal(int) { g_signalled.store(true); }
 
-std::int64_t period_ns(double period_s) { return std::int64_t(period_s * 1e9 + 0.5); }
+/// Seconds (a period or a timeout) in nanoseconds.
+std::int64_t ns_of(double seconds) { return std::int64_t(seconds * 1e9 + 0.5); }
 
 /// The board of --board, checked for an RT process and against this host;
 /// nullopt (after the errors) when it does not fit.
@@ -130,6 +131,7 @@ class RtProcess {
     auto vehicle = load_rt_vehicle(board_, options_.board_dir);
     if (!vehicle) return 2;
     flight_options_ = vehicle->flight;
+    watchdog_timeouts_ = vehicle->watchdog;
     policy_ = options_.best_effort ? hal::RtPolicy::kBestEffort : hal::RtPolicy::kStrict;
     if (const int s = lock_memory()) return s;
     channels_ = std::make_unique<RtChannels>();
@@ -186,7 +188,7 @@ class RtProcess {
   /// The filter from the hardware's initial state, for threads starting at t0_ns_.
   int initialize_filter() {
     filter_ = std::make_unique<RtFilter>(filter_options_);
-    filter_task_options_.period_ns = period_ns(board_.thread("filter").period_s);
+    filter_task_options_.period_ns = ns_of(board_.thread("filter").period_s);
     filter_task_options_.baro_sigma_m = board_.filter->baro_sigma_m;
     // The barometer's datum is its mean over the first samples: its error is the
     // filter's initial height uncertainty relative to what the barometer reads.
@@ -215,20 +217,22 @@ class RtProcess {
   int fly(std::chrono::steady_clock::time_point wall_start) {
     RtChannels& channels = *channels_;
     const std::int64_t now_ns = clock_.now_ns();
-    channels.imu_source = channels.watchdog.add_source("imu", 20'000'000, t0_ns_);
-    channels.filter_source = channels.watchdog.add_source("filter", 100'000'000, t0_ns_);
-    channels.companion_source = channels.watchdog.add_source("companion", 1'000'000'000, now_ns + 5'000'000'000);
+    const control::WatchdogTimeouts& w = watchdog_timeouts_;
+    channels.imu_source = channels.watchdog.add_source("imu", ns_of(w.imu_timeout_s), t0_ns_);
+    channels.filter_source = channels.watchdog.add_source("filter", ns_of(w.filter_timeout_s), t0_ns_);
+    channels.companion_source = channels.watchdog.add_source("companion", ns_of(w.companion_timeout_s),
+                                                             now_ns + ns_of(w.companion_startup_s));
 
     const RtDevices d = hardware_.devices();
     const board::ThreadConfig& imu_thread = board_.thread("imu");
     ImuTask imu_task(*imu_.driver, d.imu_data_ready, clock_, channels,
-                     {period_ns(imu_thread.period_s > 0 ? imu_thread.period_s : 1.0 / board_.imu->sample_rate_hz)},
+                     {ns_of(imu_thread.period_s > 0 ? imu_thread.period_s : 1.0 / board_.imu->sample_rate_hz)},
                      FilterTask::snapshot_of(*filter_));
     TriggerTask trigger_task(*capture_, *d.trigger_gpio, clock_, channels,
-                             period_ns(1.0 / board_.trigger->camera_rate_hz));
+                             ns_of(1.0 / board_.trigger->camera_rate_hz));
     FilterTask filter_task(*filter_, clock_, channels, filter_task_options_);
     LinkTask link_task(*dds_, clock_, channels);
-    ControlTask control_task(clock_, channels, period_ns(board_.thread("control").period_s), *autopilot_,
+    ControlTask control_task(clock_, channels, ns_of(board_.thread("control").period_s), *autopilot_,
                              flight_options_, &link_task.status());
 
     std::signal(SIGINT, on_signal);
@@ -273,7 +277,7 @@ class RtProcess {
   /// hardware's step, the watchdog's events and the health line each second.
   void run_main_loop(HealthReporter& health) {
     RtChannels& channels = *channels_;
-    const std::int64_t end_ns = options_.duration_s > 0 ? t0_ns_ + period_ns(options_.duration_s) : INT64_MAX;
+    const std::int64_t end_ns = options_.duration_s > 0 ? t0_ns_ + ns_of(options_.duration_s) : INT64_MAX;
     std::int64_t next_line_ns = t0_ns_ + 1'000'000'000;
     while (!g_signalled.load() && clock_.now_ns() < end_ns && !hardware_.finished()) {
       (void)clock_.sleep_until_ns(std::min(end_ns, clock_.now_ns() + hardware_.main_period_ns()));
@@ -304,6 +308,7 @@ class RtProcess {
   std::unique_ptr<RtChannels> channels_;
   estimation::LrInsOptions filter_options_;
   control::FlightControlOptions flight_options_;  ///< from the board's vehicle file
+  control::WatchdogTimeouts watchdog_timeouts_;   ///< from the board's vehicle file
   ImuStart imu_;
   std::unique_ptr<drivers::AutopilotLink> autopilot_;
   std::unique_ptr<drivers::CameraTriggerCapture> capture_;

@@ -107,6 +107,13 @@ constexpr Key<Descent> kDescentKeys[] = {
     {"nominal_hover_fraction", &Descent::nominal_hover_fraction, {0.0, 1.0, true, true}},
 };
 
+constexpr Key<WatchdogTimeouts> kWatchdogKeys[] = {
+    {"imu_timeout_s", &WatchdogTimeouts::imu_timeout_s, positive(10.0)},
+    {"filter_timeout_s", &WatchdogTimeouts::filter_timeout_s, positive(60.0)},
+    {"companion_timeout_s", &WatchdogTimeouts::companion_timeout_s, positive(3600.0)},
+    {"companion_startup_s", &WatchdogTimeouts::companion_startup_s, non_negative(3600.0)},
+};
+
 using Flight = FlightControlOptions;
 constexpr Key<Flight> kTakeoffKeys[] = {
     {"takeoff_height_m", &Flight::takeoff_height_m, positive(1000.0)},
@@ -118,9 +125,9 @@ constexpr Key<Flight> kTakeoffKeys[] = {
     {"touchdown_dwell_s", &Flight::touchdown_dwell_s, non_negative(3600.0)},
 };
 
-constexpr std::array<std::string_view, 7> kSections = {
-    "vehicle",        "position_controller", "flight_modes",   "state_machine",
-    "fusion_monitor", "emergency_descent",   "takeoff_landing"};
+constexpr std::array<std::string_view, 8> kSections = {
+    "vehicle",        "position_controller", "flight_modes",    "state_machine",
+    "fusion_monitor", "emergency_descent",   "takeoff_landing", "watchdog"};
 
 template <typename S>
 void read_keys(SectionReader& r, S& into, std::span<const Key<S>> keys) {
@@ -187,6 +194,8 @@ class Reader {
   }
 
   void takeoff_landing(SectionReader& r) { read_keys<Flight>(r, v_.flight, kTakeoffKeys); }
+
+  void watchdog(SectionReader& r) { read_keys<WatchdogTimeouts>(r, v_.watchdog, kWatchdogKeys); }
 
  private:
   VehicleFile& v_;
@@ -264,6 +273,8 @@ void read_sections(const toml::table& root, VehicleFile& v, ErrorSink& errors,
       read(section, *table, [&](SectionReader& r) { reader.emergency_descent(r); });
     } else if (name == "takeoff_landing") {
       read(section, *table, [&](SectionReader& r) { reader.takeoff_landing(r); });
+    } else if (name == "watchdog") {
+      read(section, *table, [&](SectionReader& r) { reader.watchdog(r); });
     } else {  // flight_modes: one sub-table per mode
       std::vector<std::string_view> modes;
       for (const std::string_view m : kModeNames) modes.push_back(m);

@@ -17,12 +17,22 @@
 
 namespace navbox::control {
 
+/// The RT process's watchdog ([watchdog]): how long each source may stay
+/// silent before the watchdog reports it.
+struct WatchdogTimeouts {
+  double imu_timeout_s = 0.020;        ///< between two IMU samples
+  double filter_timeout_s = 0.100;     ///< between two filter cycles
+  double companion_timeout_s = 1.0;    ///< between two companion messages
+  double companion_startup_s = 5.0;    ///< before the first companion message
+};
+
 struct VehicleFile {
   std::filesystem::path file;  ///< the file it was read from
   std::string name;            ///< the file's name without .toml
   std::string description;
   double span_m = 0.0;  ///< tip to tip; for the operator and clearances, not used by the controller
   FlightControlOptions flight{};
+  WatchdogTimeouts watchdog{};
 };
 
 /// Reads and validates a vehicle file; the vehicle, or every error found (a

@@ -378,10 +378,11 @@ class LrIns {
 #include "rt_core/estimation/lr_ins_updates.hpp"
 
 namespace navbox::estimation {
-// The two product filters are compiled once, in lr_ins.cpp (library
-// navbox_lr_ins, linked through navbox_rt_core): a translation unit that uses
-// them does not instantiate their member functions again. Other covariance
-// types (the dense reference of the tests) are instantiated where used.
+// The two product filters are compiled once, in lr_ins_double.cpp and
+// lr_ins_float.cpp (library navbox_lr_ins, linked through navbox_rt_core): a
+// translation unit that uses them does not instantiate their member functions
+// again. The dense reference of the tests is compiled once the same way
+// (sim/scenarios/dense_lr_ins.hpp).
 extern template class LrIns<double>;
 extern template class LrIns<float>;
 }  // namespace navbox::estimation

@@ -1,3 +1,8 @@
+# The LR-INS on the dense reference covariance, compiled once per scalar type.
+add_library(navbox_dense_lr_ins STATIC dense_lr_ins_double.cpp dense_lr_ins_float.cpp)
+target_link_libraries(navbox_dense_lr_ins PUBLIC navbox_rt_core)
+navbox_target_defaults(navbox_dense_lr_ins)
+
 # The estimation scenarios in virtual time (Paper 3 §5, Paper 4 §4): a library
 # used by navbox-sim and by the scenario tests.
 add_library(navbox_sim_scenarios STATIC
@@ -11,7 +16,7 @@ add_library(navbox_sim_scenarios STATIC
   landmark_variant_ud_float.cpp
   report_figure.cpp
   tum_trajectory.cpp)
-target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_sim_world navbox_plot_data navbox_alloc_counter
+target_link_libraries(navbox_sim_scenarios PUBLIC navbox_rt_core navbox_dense_lr_ins navbox_sim_world navbox_plot_data navbox_alloc_counter
                                                   nlohmann_json::nlohmann_json)
 navbox_target_defaults(navbox_sim_scenarios)
 

@@ -14,7 +14,7 @@ add_executable(test_estimation
   test_reference_switch.cpp
   test_output_predictor.cpp
   test_first_estimates.cpp)
-target_link_libraries(test_estimation PRIVATE navbox_rt_core navbox_alloc_counter GTest::gtest_main)
+target_link_libraries(test_estimation PRIVATE navbox_rt_core navbox_dense_lr_ins navbox_alloc_counter GTest::gtest_main)
 if(COMMAND navbox_target_defaults)
   navbox_target_defaults(test_estimation)
 endif()

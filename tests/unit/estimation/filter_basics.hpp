@@ -23,13 +23,12 @@
 #include <vector>
 
 #include "rt_core/estimation/lr_ins.hpp"
-#include "sim/scenarios/dense_covariance.hpp"
+#include "sim/scenarios/dense_lr_ins.hpp"
 
 namespace navbox::estimation::test {
 
 using UdFilter = LrIns<double>;
-using DenseFilter =
-    LrIns<double, reference::DenseCovariance<double, kStateCapacity, kNoiseCapacity>>;
+using DenseFilter = reference::DenseLrIns<double>;
 using FloatFilter = LrIns<float>;
 
 using Vec3 = Eigen::Vector3d;

@@ -39,6 +39,7 @@ static_assert(sizeof(FusionMonitorOptions) == 8 * 8);  // 7 numbers and innovati
 static_assert(sizeof(AlphaBetaGains) == 2 * 8);
 static_assert(sizeof(EmergencyDescentOptions) == 19 * 8);
 static_assert(sizeof(FlightControlOptions) == 16 + 120 + 168 + 8 + 64 + 152 + 7 * 8);
+static_assert(sizeof(WatchdogTimeouts) == 4 * 8);
 
 const fs::path kShipped = fs::path(NAVBOX_VEHICLES_DIR) / "thesis-quadrotor.toml";
 
@@ -100,6 +101,10 @@ std::vector<std::pair<std::string, double>> fields(const VehicleFile& v) {
       {"takeoff_landing.touchdown_press_m", o.touchdown_press_m},
       {"takeoff_landing.touchdown_speed_mps", o.touchdown_speed_mps},
       {"takeoff_landing.touchdown_dwell_s", o.touchdown_dwell_s},
+      {"watchdog.imu_timeout_s", v.watchdog.imu_timeout_s},
+      {"watchdog.filter_timeout_s", v.watchdog.filter_timeout_s},
+      {"watchdog.companion_timeout_s", v.watchdog.companion_timeout_s},
+      {"watchdog.companion_startup_s", v.watchdog.companion_startup_s},
   };
   const char* const modes[] = {"fast", "careful", "accurate"};
   for (std::size_t i = 0; i < kFlightModeCount; ++i) {
@@ -327,14 +332,14 @@ TEST_F(VehicleErrors, UnknownSectionsAndFlightModesWithDidYouMean) {
   const int monitor = t_.line_count();
   t_.append("[flight_modes.carefull]");
   const int mode = t_.line_count();
-  t_.append("[watchdog]");
-  const int watchdog = t_.line_count();
+  t_.append("[autopilot]");
+  const int autopilot = t_.line_count();
   const auto e = load(t_);
   EXPECT_ERROR(e, monitor, "unknown section [fusion_monitr] (did you mean 'fusion_monitor'?)");
   EXPECT_ERROR(e, mode,
                "unknown flight mode [flight_modes.carefull] (did you mean 'careful'?): the modes "
                "are fast, careful and accurate");
-  EXPECT_ERROR(e, watchdog, "unknown section [watchdog]");
+  EXPECT_ERROR(e, autopilot, "unknown section [autopilot]");
 }
 
 TEST_F(VehicleErrors, KeysOutsideSectionsAndSectionsWrittenAsKeys) {
