@@ -15,13 +15,15 @@ navbox_idl_library(navbox_msgs FILES
   msg/DeltaPose.idl
   msg/PrfObservation.idl
   msg/Health.idl
-  msg/SimCameraPose.idl)
+  msg/SimCameraPose.idl
+  msg/StereoImage.idl)
 navbox_target_defaults(navbox_msgs)
 
 add_library(navbox_messages STATIC
   dds_participant.cpp
   link_qos.cpp
   loopback_config.cpp
+  stereo_qos.cpp
   msg_conversions.cpp
   sample_validation.cpp)
 target_link_libraries(navbox_messages PUBLIC navbox_msgs navbox_rt_core navbox_hal CycloneDDS::ddsc)
