@@ -134,6 +134,11 @@ int run_run_command(const RunCommandOptions& o) {
     return 1;
   }
 
+  if (o.wait_for_reader_s > 0.0 && !publisher.wait_for_readers(o.wait_for_reader_s)) {
+    std::fprintf(stderr, "navbox-stereo run: no reader of %s after %.1f s; publishing anyway\n",
+                 link::topic_name(link::StereoTopic::kDisparity), o.wait_for_reader_s);
+  }
+
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);

@@ -29,6 +29,7 @@ struct RunCommandOptions {
   std::uint32_t domain_id = 0;
   bool loopback = false;
   double progress_period_s = 1.0;
+  double wait_for_reader_s = 0.0;   ///< before the first pair
 };
 
 /// Adds the "run" subcommand to app; its options land in options.

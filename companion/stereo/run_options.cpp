@@ -43,6 +43,11 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions& o) {
   cmd->add_flag("--loopback", o.loopback,
                 "loopback-only Cyclone config (127.0.0.1, unicast discovery); otherwise CYCLONEDDS_URI or "
                 "Cyclone's defaults apply");
+  cmd->add_option("--wait-for-reader", o.wait_for_reader_s,
+                  "before the first pair, wait up to this many seconds for a reader of left_rect and disparity "
+                  "(a replay for one consumer; best-effort samples sent before it is discovered are lost)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--progress-every", o.progress_period_s, "seconds between progress lines on stderr (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

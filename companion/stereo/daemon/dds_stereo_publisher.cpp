@@ -1,5 +1,7 @@
 #include "companion/stereo/daemon/dds_stereo_publisher.hpp"
 
+#include <time.h>
+
 #include <bit>
 #include <cstring>
 #include <limits>
@@ -127,6 +129,21 @@ bool DdsStereoPublisher::publish(const StereoResult& r) {
   }
   ++published_;
   return ok;
+}
+
+bool DdsStereoPublisher::wait_for_readers(double timeout_s, double settle_s) const {
+  const auto sleep_s = [](double s) {
+    const timespec ts{static_cast<time_t>(s), static_cast<long>((s - double(static_cast<time_t>(s))) * 1e9)};
+    nanosleep(&ts, nullptr);
+  };
+  for (double waited_s = 0.0;; waited_s += 0.01) {
+    if (matched_readers(link::StereoTopic::kLeftRect) > 0 && matched_readers(link::StereoTopic::kDisparity) > 0) {
+      sleep_s(settle_s);
+      return true;
+    }
+    if (waited_s >= timeout_s) return false;
+    sleep_s(0.01);
+  }
 }
 
 std::uint32_t DdsStereoPublisher::matched_readers(link::StereoTopic t) const {

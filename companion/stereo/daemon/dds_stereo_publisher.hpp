@@ -54,6 +54,11 @@ class DdsStereoPublisher final : public StereoOutput {
   [[nodiscard]] const char* name() const override { return "dds"; }
 
   [[nodiscard]] const StereoPublisherCounters& counters() const { return counters_; }
+  /// Waits up to timeout_s until left_rect and disparity each have a matched
+  /// reader, then settle_s more (discovery completes in both directions
+  /// independently; a best-effort sample sent before the reader knows the
+  /// writer is lost). False when none came.
+  bool wait_for_readers(double timeout_s, double settle_s = 0.2) const;
   /// Readers matched to the writer of topic t.
   [[nodiscard]] std::uint32_t matched_readers(link::StereoTopic t) const;
 
