@@ -73,6 +73,10 @@ class StereoDaemonChild {
     return ok;
   }
 
+  void signal(int sig) const {
+    if (pid_ > 0) kill(pid_, sig);
+  }
+
   /// The exit status once the child has ended, -1 while it runs.
   int poll_exit() {
     if (pid_ <= 0) return status_;
@@ -162,6 +166,44 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   EXPECT_EQ(report["frames"].size(), kExcerptPairs);
   std::printf("navbox-stereo run over DDS: %.1f Hz, latency p50 %.1f ms, min density %.1f %%\n",
               report["rate_hz"].get<double>(), report["latency_ms"]["p50"].get<double>(), min_density);
+}
+
+TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
+  if (!std::filesystem::exists(excerpt_dir() + "/mav0/cam0/data.csv")) {
+    GTEST_SKIP() << "no EuRoC excerpt at " << excerpt_dir() << " (set NAVBOX_SHARED_DATA_DIR)";
+  }
+  const navbox::test::DdsDomainLease lease;
+  const std::string config = link::loopback_config_xml(20, "navbox-test-" + std::to_string(getpid()));
+  StereoImageSubscriber subscriber;
+  ASSERT_TRUE(subscriber.open(lease.id(), config, 256).ok());
+  const std::string out = ::testing::TempDir() + "navbox-stereo-sigint-" + std::to_string(getpid());
+  StereoDaemonChild child;
+  ASSERT_TRUE(child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--rate", "4", "--domain",
+                           lease.str(), "--json", out + ".json", "--wait-for-reader", "10"},
+                          config, out + ".log"));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (subscriber.disparity.size() < 3 && std::chrono::steady_clock::now() < deadline) {
+    subscriber.take();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GE(subscriber.disparity.size(), 3u) << read_file(out + ".log");
+  child.signal(SIGINT);
+  int exit_status = -1;
+  const auto stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while ((exit_status = child.poll_exit()) < 0 && std::chrono::steady_clock::now() < stop_deadline) {
+    subscriber.take();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  subscriber.take();
+  const std::string log = read_file(out + ".log");
+  ASSERT_EQ(exit_status, 0) << log;
+  const nlohmann::json report = nlohmann::json::parse(read_file(out + ".json"));
+  EXPECT_LT(report["frames_in"].get<std::size_t>(), kExcerptPairs);  // stopped early
+  EXPECT_EQ(report["frames_out"].get<std::size_t>(), subscriber.disparity.size());
+  EXPECT_EQ(report["lost_total"], 0);
+  for (std::size_t i = 0; i < subscriber.disparity.size(); ++i) EXPECT_EQ(subscriber.disparity[i].trigger_seq, i);
+  EXPECT_NE(log.find("navbox-stereo (end)"), std::string::npos) << log;
 }
 
 }  // namespace
