@@ -134,21 +134,21 @@ int run_run_command(const RunCommandOptions& o) {
     return 1;
   }
 
-  if (o.wait_for_reader_s > 0.0 && !publisher.wait_for_readers(o.wait_for_reader_s)) {
-    std::fprintf(stderr, "navbox-stereo run: no reader of %s after %.1f s; publishing anyway\n",
-                 link::topic_name(link::StereoTopic::kDisparity), o.wait_for_reader_s);
-  }
-
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  if (o.wait_for_reader_s > 0.0 && !publisher.wait_for_readers(o.wait_for_reader_s, g_stop)) {
+    std::fprintf(stderr, "navbox-stereo run: no reader of %s after %.1f s; publishing anyway\n",
+                 link::topic_name(link::StereoTopic::kDisparity), o.wait_for_reader_s);
+  }
 
   std::vector<StereoOutput*> outputs{&publisher};
   if (png) outputs.push_back(png.get());
   StereoLoopOptions loop_options;
   loop_options.progress_period_s = o.progress_period_s;
+  loop_options.max_pairs = o.max_pairs;
   StereoLoop loop(*source, *rectifier, *backend, outputs, loop_options);
   std::fprintf(stderr, "navbox-stereo run: %s source, %dx%d px, fx %.1f px, baseline %.4f m, backend %s, DDS domain %u\n",
                source->name(), size.width, size.height, rectifier->fx_px(), rectifier->baseline_m(), backend->name(),

@@ -30,6 +30,7 @@ struct RunCommandOptions {
   bool loopback = false;
   double progress_period_s = 1.0;
   double wait_for_reader_s = 0.0;   ///< before the first pair
+  std::uint64_t max_pairs = 0;      ///< 0: until the source ends
 };
 
 /// Adds the "run" subcommand to app; its options land in options.

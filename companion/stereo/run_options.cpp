@@ -48,6 +48,8 @@ CLI::App* add_run_command(CLI::App& app, RunCommandOptions& o) {
                   "(a replay for one consumer; best-effort samples sent before it is discovered are lost)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-pairs", o.max_pairs, "stop after this many pairs from the source (0: until it ends)")
+      ->capture_default_str();
   cmd->add_option("--progress-every", o.progress_period_s, "seconds between progress lines on stderr (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

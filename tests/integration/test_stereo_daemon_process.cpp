@@ -2,7 +2,8 @@
 // EuRoC excerpt as fast as it can and the test process subscribes its DDS
 // topics: every pair arrives exactly once on left_rect and disparity, in
 // trigger order, with the right size, encoding and calibration, and depth
-// every 5th pair.
+// every 5th pair (the first 12 pairs in sanitized builds). A SIGINT stops
+// a paced replay cleanly with its report.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -29,6 +30,12 @@ namespace navbox::stereo::test {
 namespace {
 
 constexpr std::size_t kExcerptPairs = 95;
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+// Sanitized builds match many times slower: the first pairs only.
+constexpr std::size_t kPairsToReplay = 12;
+#else
+constexpr std::size_t kPairsToReplay = kExcerptPairs;
+#endif
 constexpr int kDepthEvery = 5;
 /// Valid disparities per frame measured on the excerpt (128 disparities,
 /// default matcher options): 77-78 %.
@@ -107,7 +114,8 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   StereoDaemonChild child;
   ASSERT_TRUE(child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--as-fast-as-possible",
                            "--domain", lease.str(), "--depth-every", std::to_string(kDepthEvery), "--json",
-                           out + ".json", "--wait-for-reader", "10", "--progress-every", "0"},
+                           out + ".json", "--wait-for-reader", "10", "--progress-every", "0", "--max-pairs",
+                           std::to_string(kPairsToReplay)},
                           config, out + ".log"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(28);
   int exit_status = -1;
@@ -124,10 +132,10 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   const std::string log = read_file(out + ".log");
   ASSERT_EQ(exit_status, 0) << "navbox-stereo run did not end cleanly within the test's time:\n" << log;
 
-  ASSERT_EQ(subscriber.left.size(), kExcerptPairs) << log;
-  ASSERT_EQ(subscriber.disparity.size(), kExcerptPairs) << log;
+  ASSERT_EQ(subscriber.left.size(), kPairsToReplay) << log;
+  ASSERT_EQ(subscriber.disparity.size(), kPairsToReplay) << log;
   double min_density = 100.0;
-  for (std::size_t i = 0; i < kExcerptPairs; ++i) {
+  for (std::size_t i = 0; i < kPairsToReplay; ++i) {
     const ReceivedImage& l = subscriber.left[i];
     const ReceivedImage& d = subscriber.disparity[i];
     EXPECT_EQ(l.trigger_seq, i);
@@ -150,7 +158,7 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   }
   EXPECT_GT(min_density, kMinDensityPercent);
 
-  const std::size_t depth_expected = (kExcerptPairs + kDepthEvery - 1) / kDepthEvery;
+  const std::size_t depth_expected = (kPairsToReplay + kDepthEvery - 1) / kDepthEvery;
   ASSERT_EQ(subscriber.depth.size(), depth_expected) << log;
   for (std::size_t k = 0; k < depth_expected; ++k) {
     EXPECT_EQ(subscriber.depth[k].trigger_seq, k * kDepthEvery);
@@ -160,10 +168,10 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   }
 
   const nlohmann::json report = nlohmann::json::parse(read_file(out + ".json"));
-  EXPECT_EQ(report["frames_in"], kExcerptPairs);
-  EXPECT_EQ(report["frames_out"], kExcerptPairs);
+  EXPECT_EQ(report["frames_in"], kPairsToReplay);
+  EXPECT_EQ(report["frames_out"], kPairsToReplay);
   EXPECT_EQ(report["lost_total"], 0);
-  EXPECT_EQ(report["frames"].size(), kExcerptPairs);
+  EXPECT_EQ(report["frames"].size(), kPairsToReplay);
   std::printf("navbox-stereo run over DDS: %.1f Hz, latency p50 %.1f ms, min density %.1f %%\n",
               report["rate_hz"].get<double>(), report["latency_ms"]["p50"].get<double>(), min_density);
 }

@@ -131,7 +131,7 @@ bool DdsStereoPublisher::publish(const StereoResult& r) {
   return ok;
 }
 
-bool DdsStereoPublisher::wait_for_readers(double timeout_s, double settle_s) const {
+bool DdsStereoPublisher::wait_for_readers(double timeout_s, const std::atomic<bool>& stop, double settle_s) const {
   const auto sleep_s = [](double s) {
     const timespec ts{static_cast<time_t>(s), static_cast<long>((s - double(static_cast<time_t>(s))) * 1e9)};
     nanosleep(&ts, nullptr);
@@ -141,7 +141,7 @@ bool DdsStereoPublisher::wait_for_readers(double timeout_s, double settle_s) con
       sleep_s(settle_s);
       return true;
     }
-    if (waited_s >= timeout_s) return false;
+    if (waited_s >= timeout_s || stop.load(std::memory_order_relaxed)) return false;
     sleep_s(0.01);
   }
 }

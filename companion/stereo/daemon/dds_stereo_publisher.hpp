@@ -12,6 +12,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,8 +58,8 @@ class DdsStereoPublisher final : public StereoOutput {
   /// Waits up to timeout_s until left_rect and disparity each have a matched
   /// reader, then settle_s more (discovery completes in both directions
   /// independently; a best-effort sample sent before the reader knows the
-  /// writer is lost). False when none came.
-  bool wait_for_readers(double timeout_s, double settle_s = 0.2) const;
+  /// writer is lost). False when none came or `stop` was set.
+  bool wait_for_readers(double timeout_s, const std::atomic<bool>& stop, double settle_s = 0.2) const;
   /// Readers matched to the writer of topic t.
   [[nodiscard]] std::uint32_t matched_readers(link::StereoTopic t) const;
 

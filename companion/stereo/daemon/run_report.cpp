@@ -56,7 +56,8 @@ nlohmann::json make_run_report(const RunFacts& f, const StereoLoopCounters& c, c
       {"dds_write_failures", f.write_failures},
       {"depth_samples", f.depth_samples},
       {"stages_ms_median",
-       {{"rectify", s.rectify_ms.percentile(50)},
+       {{"capture", s.capture_ms.percentile(50)},
+        {"rectify", s.rectify_ms.percentile(50)},
         {"match", s.match_ms.percentile(50)},
         {"publish", s.publish_ms.percentile(50)}}},
       {"latency_ms", percentiles(s.latency_ms)},
@@ -82,8 +83,9 @@ void print_run_summary(const nlohmann::json& r) {
               r["missing_triggers"].get<unsigned long long>(), r["source_timeouts"].get<unsigned long long>());
   const auto& st = r["stages_ms_median"];
   const auto& lat = r["latency_ms"];
-  std::printf("  %.1f Hz over %.1f s; median rectify %.2f ms, match %.2f ms, publish %.2f ms\n",
-              r["rate_hz"].get<double>(), r["wall_s"].get<double>(), st["rectify"].get<double>(),
+  std::printf("  %.1f Hz over %.1f s; median capture %.2f ms, rectify %.2f ms, match %.2f ms, publish %.2f ms\n",
+              r["rate_hz"].get<double>(), r["wall_s"].get<double>(), st["capture"].get<double>(),
+              st["rectify"].get<double>(),
               st["match"].get<double>(), st["publish"].get<double>());
   std::printf("  trigger->disparity latency p50 %.1f ms, p99 %.1f ms, max %.1f ms; CPU %.2f cores\n",
               lat["p50"].get<double>(), lat["p99"].get<double>(), lat["max"].get<double>(),

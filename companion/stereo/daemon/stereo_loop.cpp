@@ -2,7 +2,6 @@
 
 #include <time.h>
 
-#include <chrono>
 #include <cinttypes>
 #include <cstdio>
 
@@ -72,6 +71,7 @@ void StereoLoop::drop(LossReason reason, const StereoFramePair& pair) {
 void StereoLoop::capture_and_rectify() {
   const std::int64_t timeout_ns = in_flight_count_ > 0 ? 0 : options_.source_timeout_ns;
   StereoFramePair pair;
+  const std::int64_t next_ns = monotonic_ns();
   const FrameSourceStatus status = source_.next(timeout_ns, pair);
   switch (status) {
     case FrameSourceStatus::kTimeout:
@@ -88,7 +88,9 @@ void StereoLoop::capture_and_rectify() {
       break;
   }
   ++counters_.pairs_in;
+  if (options_.max_pairs > 0 && counters_.pairs_in >= options_.max_pairs) source_ended_ = true;
   const std::int64_t now_ns = monotonic_ns();
+  series_.capture_ms.add(ms_since(next_ns, now_ns));
   if (last_pair_ns_ >= 0 && ms_since(last_pair_ns_, now_ns) > counters_.longest_source_gap_ms) {
     counters_.longest_source_gap_ms = ms_since(last_pair_ns_, now_ns);
   }

@@ -43,15 +43,18 @@ struct StereoLoopOptions {
   std::int64_t stop_drain_ns = 2'000'000'000;      ///< how long a stop waits for pairs in flight
   double progress_period_s = 1.0;                  ///< progress line on stderr; <= 0: none
   std::size_t series_capacity = 65536;             ///< frames kept for the report's percentiles
+  std::uint64_t max_pairs = 0;                     ///< stop capturing after this many pairs (0: never)
 };
 
 /// Per-frame measurements, the most recent series_capacity of each.
 struct StereoLoopSeries {
   explicit StereoLoopSeries(std::size_t capacity)
-      : rectify_ms(capacity), match_ms(capacity), publish_ms(capacity), latency_ms(capacity),
+      : capture_ms(capacity), rectify_ms(capacity), match_ms(capacity), publish_ms(capacity), latency_ms(capacity),
         density_percent(capacity), trigger_seq(capacity) {}
+  SampleSeries capture_ms;       ///< the source's next() that delivered a pair (a recording: reading its files)
   SampleSeries rectify_ms;       ///< both views
-  SampleSeries match_ms;         ///< submit to disparity ready (DisparityStamp::match_ms)
+  SampleSeries match_ms;         ///< submit to disparity ready (DisparityStamp::match_ms; with the
+                                 ///< in-process backend it includes capturing the next pair)
   SampleSeries publish_ms;       ///< every output
   SampleSeries latency_ms;       ///< trigger to disparity handed on
   SampleSeries density_percent;  ///< valid disparities of each published frame

@@ -175,6 +175,18 @@ TEST(StereoLoopBadInput, ABackendThatGoesDownLosesItsPairsIsLoggedOnceAndTheLoop
   EXPECT_NE(err.find("takes pairs again"), std::string::npos) << err;
 }
 
+TEST(StereoLoop, StopsCapturingAfterMaxPairs) {
+  LoopUnderTest t;
+  t.source.endless(0);
+  CpuSgmBackend backend = cpu_backend();
+  StereoLoopOptions o = t.options();
+  o.max_pairs = 5;
+  StereoLoop loop(t.source, t.rectifier, backend, t.outputs, o);
+  while (loop.step()) {
+  }
+  EXPECT_EQ(t.output.trigger_seq, (Seqs{0, 1, 2, 3, 4}));
+}
+
 TEST(StereoLoop, AStopDrainsThePairsInFlight) {
   LoopUnderTest t;
   t.source.endless(0);
