@@ -6,9 +6,12 @@ namespace navbox::link {
 
 const char* topic_name(StereoTopic t) {
   switch (t) {
-    case StereoTopic::kLeftRect: return topic::kStereoLeftRect;
-    case StereoTopic::kDisparity: return topic::kStereoDisparity;
-    case StereoTopic::kDepth: return topic::kStereoDepth;
+    case StereoTopic::kLeftRect:
+      return topic::kStereoLeftRect;
+    case StereoTopic::kDisparity:
+      return topic::kStereoDisparity;
+    case StereoTopic::kDepth:
+      return topic::kStereoDepth;
   }
   return topic::kStereoDisparity;
 }
@@ -28,9 +31,12 @@ QosPtr stereo_qos(const LinkQosOptions& o, std::int32_t depth) {
 
 }  // namespace
 
-QosPtr stereo_writer_qos(StereoTopic t, const LinkQosOptions& o) { return stereo_qos(o, history_depth(t)); }
+QosPtr stereo_writer_qos(StereoTopic t, const LinkQosOptions& o) {
+  return stereo_qos(o, history_depth(t));
+}
 
-QosPtr stereo_reader_qos(StereoTopic t, const LinkQosOptions& o, std::int32_t reader_history_depth) {
+QosPtr stereo_reader_qos(StereoTopic t, const LinkQosOptions& o,
+                         std::int32_t reader_history_depth) {
   return stereo_qos(o, reader_history_depth > 0 ? reader_history_depth : history_depth(t));
 }
 

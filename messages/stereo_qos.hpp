@@ -25,6 +25,7 @@ QosPtr stereo_writer_qos(StereoTopic t, const LinkQosOptions& o);
 /// reader_history_depth <= 0: history_depth(t). A reader may keep more
 /// (history is not part of the writer-reader match), e.g. to see every frame
 /// of a short run.
-QosPtr stereo_reader_qos(StereoTopic t, const LinkQosOptions& o, std::int32_t reader_history_depth = 0);
+QosPtr stereo_reader_qos(StereoTopic t, const LinkQosOptions& o,
+                         std::int32_t reader_history_depth = 0);
 
 }  // namespace navbox::link

@@ -22,7 +22,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    std::fputs("run navbox-stereo --help, navbox-stereo run --help or navbox-stereo match --help for the usage\n", stderr);
+    std::fputs(
+        "run navbox-stereo --help, navbox-stereo run --help or navbox-stereo match --help for the "
+        "usage\n",
+        stderr);
     return 2;
   }
   if (match_cmd->parsed()) return navbox::stereo::run_match_command(match);

@@ -41,11 +41,14 @@ double monotonic_s() {
 
 /// The frame source the command line names; nullptr with what to do in
 /// `error`. A new source kind is made here.
-std::unique_ptr<StereoFrameSource> open_frame_source(const RunCommandOptions& o, std::string& error) {
+std::unique_ptr<StereoFrameSource> open_frame_source(const RunCommandOptions& o,
+                                                     std::string& error) {
   const std::string& kind = o.source.front();
   if (kind == "euroc") {
     if (o.source.size() != 2) {
-      error = "--source euroc needs the dataset folder: --source euroc DIR (mav0 or the folder holding it)";
+      error =
+          "--source euroc needs the dataset folder: --source euroc DIR (mav0 or the folder holding "
+          "it)";
       return nullptr;
     }
     ReplayPace pace;
@@ -58,13 +61,16 @@ std::unique_ptr<StereoFrameSource> open_frame_source(const RunCommandOptions& o,
     try {
       return std::make_unique<EurocFrameSource>(o.source[1], pace);
     } catch (const DatasetError& e) {
-      error = std::string(e.what()) + "; give --source euroc the folder of an EuRoC/ASL recording (mav0 or its parent)";
+      error = std::string(e.what()) +
+              "; give --source euroc the folder of an EuRoC/ASL recording (mav0 or its parent)";
       return nullptr;
     }
   }
   if (kind == "sim") {
-    error = "--source sim (the simulator's rendered cameras at rt/navbox/sim_camera_pose) is not built into this "
-            "navbox-stereo; use --source euroc DIR";
+    error =
+        "--source sim (the simulator's rendered cameras at rt/navbox/sim_camera_pose) is not built "
+        "into this "
+        "navbox-stereo; use --source euroc DIR";
     return nullptr;
   }
   error = "--source " + kind + " is not a source: use 'euroc DIR' or 'sim'";
@@ -82,9 +88,11 @@ std::string calibration_path(const RunCommandOptions& o) {
 
 int run_run_command(const RunCommandOptions& o) {
   const auto simd = parse_simd_path(o.simd);
-  if (!simd) return fail("--simd " + o.simd + " is not a path: use auto, avx2, sse2, neon or scalar");
+  if (!simd)
+    return fail("--simd " + o.simd + " is not a path: use auto, avx2, sse2, neon or scalar");
   const auto backend_kind = parse_backend_kind(o.backend);
-  if (!backend_kind) return fail("--backend " + o.backend + " is not a backend: use cpu or offload");
+  if (!backend_kind)
+    return fail("--backend " + o.backend + " is not a backend: use cpu or offload");
   if (o.depth_every < 1) return fail("--depth-every must be 1 or more");
   if (o.source.empty()) return fail("--source is required: --source euroc DIR");
 
@@ -96,10 +104,12 @@ int run_run_command(const RunCommandOptions& o) {
   if (calib.empty()) return fail("--calib is required for --source " + o.source.front());
   std::unique_ptr<StereoRectifier> rectifier;
   try {
-    rectifier = std::make_unique<StereoRectifier>(read_stereo_calibration(calib), RectificationOptions{o.alpha});
+    rectifier = std::make_unique<StereoRectifier>(read_stereo_calibration(calib),
+                                                  RectificationOptions{o.alpha});
   } catch (const CalibrationError& e) {
     return fail(std::string(e.what()) +
-                "; give --calib a Kalibr camchain YAML (cam0, cam1) or an EuRoC folder with cam0/cam1 sensor.yaml "
+                "; give --calib a Kalibr camchain YAML (cam0, cam1) or an EuRoC folder with "
+                "cam0/cam1 sensor.yaml "
                 "of this camera pair");
   }
   const cv::Size size = rectifier->image_size();
@@ -128,7 +138,8 @@ int run_run_command(const RunCommandOptions& o) {
   DdsStereoPublisher publisher(pub_options);
   if (const hal::Status s = publisher.open(); !s) {
     std::fprintf(stderr,
-                 "navbox-stereo run: cannot start DDS on domain %u: %s: %s (check --domain, CYCLONEDDS_URI, or "
+                 "navbox-stereo run: cannot start DDS on domain %u: %s: %s (check --domain, "
+                 "CYCLONEDDS_URI, or "
                  "try --loopback)\n",
                  o.domain_id, s.what, publisher.error_detail());
     return 1;
@@ -150,9 +161,11 @@ int run_run_command(const RunCommandOptions& o) {
   loop_options.progress_period_s = o.progress_period_s;
   loop_options.max_pairs = o.max_pairs;
   StereoLoop loop(*source, *rectifier, *backend, outputs, loop_options);
-  std::fprintf(stderr, "navbox-stereo run: %s source, %dx%d px, fx %.1f px, baseline %.4f m, backend %s, DDS domain %u\n",
-               source->name(), size.width, size.height, rectifier->fx_px(), rectifier->baseline_m(), backend->name(),
-               o.domain_id);
+  std::fprintf(stderr,
+               "navbox-stereo run: %s source, %dx%d px, fx %.1f px, baseline %.4f m, backend %s, "
+               "DDS domain %u\n",
+               source->name(), size.width, size.height, rectifier->fx_px(), rectifier->baseline_m(),
+               backend->name(), o.domain_id);
 
   const CpuTime cpu0 = process_cpu_time();
   const double t0_s = monotonic_s();
@@ -165,7 +178,8 @@ int run_run_command(const RunCommandOptions& o) {
   facts.source_path = o.source.size() > 1 ? o.source[1] : std::string();
   facts.calibration = calib;
   facts.backend = backend->name();
-  facts.simd = std::string(simd_path_name(*simd == SimdPath::kAuto ? resolve_simd_path(*simd) : *simd));
+  facts.simd =
+      std::string(simd_path_name(*simd == SimdPath::kAuto ? resolve_simd_path(*simd) : *simd));
   facts.width_px = size.width;
   facts.height_px = size.height;
   facts.disparities = o.disparities;
@@ -183,7 +197,8 @@ int run_run_command(const RunCommandOptions& o) {
     std::ofstream f(o.json_path);
     f << report.dump(2) << '\n';
     if (!f) {
-      std::fprintf(stderr, "navbox-stereo run: cannot write %s; give --json a path you can write to\n",
+      std::fprintf(stderr,
+                   "navbox-stereo run: cannot write %s; give --json a path you can write to\n",
                    o.json_path.c_str());
       return 1;
     }

@@ -20,17 +20,17 @@ struct RunCommandOptions {
   int disparities = 128;
   std::string simd = "auto";
   SgmOptions sgm{.threads = 2};
-  double alpha = 0.0;               ///< rectification free scaling
+  double alpha = 0.0;  ///< rectification free scaling
   std::string png_dir;
   std::string json_path;
-  double rate_hz = 0.0;             ///< 0: the recording's own rate
+  double rate_hz = 0.0;  ///< 0: the recording's own rate
   bool as_fast_as_possible = false;
   int depth_every = 5;
   std::uint32_t domain_id = 0;
   bool loopback = false;
   double progress_period_s = 1.0;
-  double wait_for_reader_s = 0.0;   ///< before the first pair
-  std::uint64_t max_pairs = 0;      ///< 0: until the source ends
+  double wait_for_reader_s = 0.0;  ///< before the first pair
+  std::uint64_t max_pairs = 0;     ///< 0: until the source ends
 };
 
 /// Adds the "run" subcommand to app; its options land in options.

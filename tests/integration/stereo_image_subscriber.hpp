@@ -32,9 +32,12 @@ class StereoImageSubscriber {
     if (auto s = participant_.open(domain_id, config_xml); !s) return s;
     const link::LinkQosOptions qos{};
     for (auto [t, desc, reader] :
-         {std::tuple{link::StereoTopic::kLeftRect, &navbox_msg_dds__StereoImage__desc, &left_reader_},
-          std::tuple{link::StereoTopic::kDisparity, &navbox_msg_dds__DisparityImage__desc, &disparity_reader_},
-          std::tuple{link::StereoTopic::kDepth, &navbox_msg_dds__StereoImage__desc, &depth_reader_}}) {
+         {std::tuple{link::StereoTopic::kLeftRect, &navbox_msg_dds__StereoImage__desc,
+                     &left_reader_},
+          std::tuple{link::StereoTopic::kDisparity, &navbox_msg_dds__DisparityImage__desc,
+                     &disparity_reader_},
+          std::tuple{link::StereoTopic::kDepth, &navbox_msg_dds__StereoImage__desc,
+                     &depth_reader_}}) {
       dds_entity_t topic = 0;
       if (auto s = participant_.create_topic(desc, link::topic_name(t), topic); !s) return s;
       const link::QosPtr q = link::stereo_reader_qos(t, qos, history);
@@ -60,10 +63,13 @@ class StereoImageSubscriber {
         ReceivedImage r = describe(d->image);
         const auto* v = reinterpret_cast<const std::int16_t*>(d->image.data._buffer);
         const std::size_t count = d->image.data._length / 2;
-        r.density_percent = count == 0 ? 0.0
-                                       : 100.0 * double(std::count_if(v, v + count, [&](std::int16_t x) {
-                                           return x != d->invalid_value;
-                                         })) / double(count);
+        r.density_percent =
+            count == 0
+                ? 0.0
+                : 100.0 *
+                      double(std::count_if(v, v + count,
+                                           [&](std::int16_t x) { return x != d->invalid_value; })) /
+                      double(count);
         r.fx_px = d->fx_px;
         r.baseline_m = d->baseline_m;
         r.delta_d_px = d->delta_d_px;
@@ -88,7 +94,8 @@ class StereoImageSubscriber {
     return r;
   }
 
-  static void take_images(const link::DdsEntity& reader, std::vector<ReceivedImage>& out, bool depth) {
+  static void take_images(const link::DdsEntity& reader, std::vector<ReceivedImage>& out,
+                          bool depth) {
     void* samples[8] = {};
     dds_sample_info_t infos[8];
     for (;;) {

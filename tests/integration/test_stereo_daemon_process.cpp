@@ -60,7 +60,8 @@ class StereoDaemonChild {
     }
   }
 
-  bool start(const std::vector<std::string>& args, const std::string& config_xml, const std::string& log_path) {
+  bool start(const std::vector<std::string>& args, const std::string& config_xml,
+             const std::string& log_path) {
     args_ = args;
     std::vector<char*> argv;
     for (auto& a : args_) argv.push_back(a.data());
@@ -73,9 +74,11 @@ class StereoDaemonChild {
     envp.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const bool ok = posix_spawn(&pid_, args_[0].c_str(), &actions, nullptr, argv.data(), envp.data()) == 0;
+    const bool ok =
+        posix_spawn(&pid_, args_[0].c_str(), &actions, nullptr, argv.data(), envp.data()) == 0;
     posix_spawn_file_actions_destroy(&actions);
     return ok;
   }
@@ -106,17 +109,19 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
     GTEST_SKIP() << "no EuRoC excerpt at " << excerpt_dir() << " (set NAVBOX_SHARED_DATA_DIR)";
   }
   const navbox::test::DdsDomainLease lease;
-  const std::string config = link::loopback_config_xml(20, "navbox-test-" + std::to_string(getpid()));
+  const std::string config =
+      link::loopback_config_xml(20, "navbox-test-" + std::to_string(getpid()));
   StereoImageSubscriber subscriber;
   ASSERT_TRUE(subscriber.open(lease.id(), config, 256).ok());
 
   const std::string out = ::testing::TempDir() + "navbox-stereo-run-" + std::to_string(getpid());
   StereoDaemonChild child;
-  ASSERT_TRUE(child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--as-fast-as-possible",
-                           "--domain", lease.str(), "--depth-every", std::to_string(kDepthEvery), "--json",
-                           out + ".json", "--wait-for-reader", "10", "--progress-every", "0", "--max-pairs",
-                           std::to_string(kPairsToReplay)},
-                          config, out + ".log"));
+  ASSERT_TRUE(
+      child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(),
+                   "--as-fast-as-possible", "--domain", lease.str(), "--depth-every",
+                   std::to_string(kDepthEvery), "--json", out + ".json", "--wait-for-reader", "10",
+                   "--progress-every", "0", "--max-pairs", std::to_string(kPairsToReplay)},
+                  config, out + ".log"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(28);
   int exit_status = -1;
   auto drain_until = std::chrono::steady_clock::time_point::max();
@@ -130,7 +135,8 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   }
   subscriber.take();
   const std::string log = read_file(out + ".log");
-  ASSERT_EQ(exit_status, 0) << "navbox-stereo run did not end cleanly within the test's time:\n" << log;
+  ASSERT_EQ(exit_status, 0) << "navbox-stereo run did not end cleanly within the test's time:\n"
+                            << log;
 
   ASSERT_EQ(subscriber.left.size(), kPairsToReplay) << log;
   ASSERT_EQ(subscriber.disparity.size(), kPairsToReplay) << log;
@@ -173,7 +179,8 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
   EXPECT_EQ(report["lost_total"], 0);
   EXPECT_EQ(report["frames"].size(), kPairsToReplay);
   std::printf("navbox-stereo run over DDS: %.1f Hz, latency p50 %.1f ms, min density %.1f %%\n",
-              report["rate_hz"].get<double>(), report["latency_ms"]["p50"].get<double>(), min_density);
+              report["rate_hz"].get<double>(), report["latency_ms"]["p50"].get<double>(),
+              min_density);
 }
 
 TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
@@ -181,14 +188,16 @@ TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
     GTEST_SKIP() << "no EuRoC excerpt at " << excerpt_dir() << " (set NAVBOX_SHARED_DATA_DIR)";
   }
   const navbox::test::DdsDomainLease lease;
-  const std::string config = link::loopback_config_xml(20, "navbox-test-" + std::to_string(getpid()));
+  const std::string config =
+      link::loopback_config_xml(20, "navbox-test-" + std::to_string(getpid()));
   StereoImageSubscriber subscriber;
   ASSERT_TRUE(subscriber.open(lease.id(), config, 256).ok());
   const std::string out = ::testing::TempDir() + "navbox-stereo-sigint-" + std::to_string(getpid());
   StereoDaemonChild child;
-  ASSERT_TRUE(child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--rate", "4", "--domain",
-                           lease.str(), "--json", out + ".json", "--wait-for-reader", "10"},
-                          config, out + ".log"));
+  ASSERT_TRUE(
+      child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--rate", "4",
+                   "--domain", lease.str(), "--json", out + ".json", "--wait-for-reader", "10"},
+                  config, out + ".log"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (subscriber.disparity.size() < 3 && std::chrono::steady_clock::now() < deadline) {
     subscriber.take();
@@ -198,7 +207,8 @@ TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
   child.signal(SIGINT);
   int exit_status = -1;
   const auto stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while ((exit_status = child.poll_exit()) < 0 && std::chrono::steady_clock::now() < stop_deadline) {
+  while ((exit_status = child.poll_exit()) < 0 &&
+         std::chrono::steady_clock::now() < stop_deadline) {
     subscriber.take();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -210,7 +220,8 @@ TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
   EXPECT_LT(report["frames_in"].get<std::size_t>(), kExcerptPairs);  // stopped early
   EXPECT_EQ(report["frames_out"].get<std::size_t>(), subscriber.disparity.size());
   EXPECT_EQ(report["lost_total"], 0);
-  for (std::size_t i = 0; i < subscriber.disparity.size(); ++i) EXPECT_EQ(subscriber.disparity[i].trigger_seq, i);
+  for (std::size_t i = 0; i < subscriber.disparity.size(); ++i)
+    EXPECT_EQ(subscriber.disparity[i].trigger_seq, i);
   EXPECT_NE(log.find("navbox-stereo (end)"), std::string::npos) << log;
 }
 

@@ -15,8 +15,8 @@ void attach(dds_sequence_octet& seq, std::vector<std::uint8_t>& bytes) {
   seq._release = false;  // ours: Cyclone never frees it
 }
 
-void shape(navbox_msg_dds__StereoImage_& s, int width_px, int height_px, int bytes_per_px, char* encoding,
-           char* frame_id) {
+void shape(navbox_msg_dds__StereoImage_& s, int width_px, int height_px, int bytes_per_px,
+           char* encoding, char* frame_id) {
   s.header.frame_id = frame_id;
   s.width = static_cast<std::uint32_t>(width_px);
   s.height = static_cast<std::uint32_t>(height_px);
@@ -43,7 +43,8 @@ DdsStereoPublisher::DdsStereoPublisher(const StereoPublisherOptions& options) : 
 hal::Status DdsStereoPublisher::open() {
   const int w = options_.width_px, h = options_.height_px;
   if (w <= 0 || h <= 0 || options_.depth_every < 1) {
-    return hal::Status::failure(hal::Errc::kInvalidArgument, "stereo publisher size or depth_every");
+    return hal::Status::failure(hal::Errc::kInvalidArgument,
+                                "stereo publisher size or depth_every");
   }
   if (auto s = participant_.open(options_.domain_id, options_.config_xml); !s) return s;
   const std::size_t px = std::size_t(w) * std::size_t(h);
@@ -68,14 +69,18 @@ hal::Status DdsStereoPublisher::open() {
     const dds_topic_descriptor_t* descriptor;
     link::DdsEntity* writer;
   };
-  for (const Topic& t : {Topic{link::StereoTopic::kLeftRect, &navbox_msg_dds__StereoImage__desc, &left_writer_},
-                         Topic{link::StereoTopic::kDisparity, &navbox_msg_dds__DisparityImage__desc, &disparity_writer_},
-                         Topic{link::StereoTopic::kDepth, &navbox_msg_dds__StereoImage__desc, &depth_writer_}}) {
+  for (const Topic& t :
+       {Topic{link::StereoTopic::kLeftRect, &navbox_msg_dds__StereoImage__desc, &left_writer_},
+        Topic{link::StereoTopic::kDisparity, &navbox_msg_dds__DisparityImage__desc,
+              &disparity_writer_},
+        Topic{link::StereoTopic::kDepth, &navbox_msg_dds__StereoImage__desc, &depth_writer_}}) {
     dds_entity_t topic = 0;
-    if (auto s = participant_.create_topic(t.descriptor, link::topic_name(t.topic), topic); !s) return s;
+    if (auto s = participant_.create_topic(t.descriptor, link::topic_name(t.topic), topic); !s)
+      return s;
     const link::QosPtr q = link::stereo_writer_qos(t.topic, options_.qos);
     const dds_entity_t w_entity = dds_create_writer(participant_.get(), topic, q.get(), nullptr);
-    if (w_entity < 0) return hal::Status::failure(hal::Errc::kIo, "dds_create_writer (stereo image)");
+    if (w_entity < 0)
+      return hal::Status::failure(hal::Errc::kIo, "dds_create_writer (stereo image)");
     t.writer->reset(w_entity);
   }
   return hal::Status::success();
@@ -109,7 +114,8 @@ bool DdsStereoPublisher::publish(const StereoResult& r) {
     return false;
   }
   for (int y = 0; y < h; ++y) {
-    std::memcpy(left_bytes_.data() + std::size_t(y) * std::size_t(w), r.left_rect.row(y), std::size_t(w));
+    std::memcpy(left_bytes_.data() + std::size_t(y) * std::size_t(w), r.left_rect.row(y),
+                std::size_t(w));
     std::memcpy(disparity_bytes_.data() + std::size_t(y) * std::size_t(w) * 2, r.disparity.row(y),
                 std::size_t(w) * 2);
   }
@@ -121,7 +127,8 @@ bool DdsStereoPublisher::publish(const StereoResult& r) {
   counters_.disparity += disparity_ok ? 1 : 0;
   ok = ok && disparity_ok;
   if (published_ % std::uint64_t(options_.depth_every) == 0) {
-    fill_depth(r.disparity, options_.fx_px * options_.baseline_m, reinterpret_cast<float*>(depth_bytes_.data()));
+    fill_depth(r.disparity, options_.fx_px * options_.baseline_m,
+               reinterpret_cast<float*>(depth_bytes_.data()));
     fill_header(depth_, r);
     const bool depth_ok = write(depth_writer_, &depth_);
     counters_.depth += depth_ok ? 1 : 0;
@@ -131,13 +138,16 @@ bool DdsStereoPublisher::publish(const StereoResult& r) {
   return ok;
 }
 
-bool DdsStereoPublisher::wait_for_readers(double timeout_s, const std::atomic<bool>& stop, double settle_s) const {
+bool DdsStereoPublisher::wait_for_readers(double timeout_s, const std::atomic<bool>& stop,
+                                          double settle_s) const {
   const auto sleep_s = [](double s) {
-    const timespec ts{static_cast<time_t>(s), static_cast<long>((s - double(static_cast<time_t>(s))) * 1e9)};
+    const timespec ts{static_cast<time_t>(s),
+                      static_cast<long>((s - double(static_cast<time_t>(s))) * 1e9)};
     nanosleep(&ts, nullptr);
   };
   for (double waited_s = 0.0;; waited_s += 0.01) {
-    if (matched_readers(link::StereoTopic::kLeftRect) > 0 && matched_readers(link::StereoTopic::kDisparity) > 0) {
+    if (matched_readers(link::StereoTopic::kLeftRect) > 0 &&
+        matched_readers(link::StereoTopic::kDisparity) > 0) {
       sleep_s(settle_s);
       return true;
     }

@@ -59,7 +59,8 @@ class DdsStereoPublisher final : public StereoOutput {
   /// reader, then settle_s more (discovery completes in both directions
   /// independently; a best-effort sample sent before the reader knows the
   /// writer is lost). False when none came or `stop` was set.
-  bool wait_for_readers(double timeout_s, const std::atomic<bool>& stop, double settle_s = 0.2) const;
+  bool wait_for_readers(double timeout_s, const std::atomic<bool>& stop,
+                        double settle_s = 0.2) const;
   /// Readers matched to the writer of topic t.
   [[nodiscard]] std::uint32_t matched_readers(link::StereoTopic t) const;
 

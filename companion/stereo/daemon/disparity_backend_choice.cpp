@@ -10,8 +10,10 @@ std::optional<BackendKind> parse_backend_kind(std::string_view name) {
   return std::nullopt;
 }
 
-std::unique_ptr<DisparityBackend> make_disparity_backend(BackendKind kind, int width_px, int height_px,
-                                                         int disparities, const SgmOptions& sgm, std::string& error) {
+std::unique_ptr<DisparityBackend> make_disparity_backend(BackendKind kind, int width_px,
+                                                         int height_px, int disparities,
+                                                         const SgmOptions& sgm,
+                                                         std::string& error) {
   if (std::string e = check_sgm_setup(width_px, height_px, disparities, sgm); !e.empty()) {
     error = e;
     return nullptr;
@@ -21,8 +23,10 @@ std::unique_ptr<DisparityBackend> make_disparity_backend(BackendKind kind, int w
       return std::make_unique<CpuSgmBackend>(width_px, height_px, disparities, sgm);
     case BackendKind::kOffload:
       // The accelerator process's client (companion/stereo/offload) is made here.
-      error = "--backend offload: the accelerator backend (a matcher process fed through shared memory) is not "
-              "built into this navbox-stereo; use --backend cpu";
+      error =
+          "--backend offload: the accelerator backend (a matcher process fed through shared "
+          "memory) is not "
+          "built into this navbox-stereo; use --backend cpu";
       return nullptr;
   }
   error = "unknown backend";

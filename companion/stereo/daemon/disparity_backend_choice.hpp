@@ -19,8 +19,10 @@ enum class BackendKind { kCpu, kOffload };
 
 /// The backend for rectified pairs of width x height px; nullptr with the
 /// reason and what to do in `error` when it cannot be made.
-[[nodiscard]] std::unique_ptr<DisparityBackend> make_disparity_backend(BackendKind kind, int width_px, int height_px,
-                                                                       int disparities, const SgmOptions& sgm,
+[[nodiscard]] std::unique_ptr<DisparityBackend> make_disparity_backend(BackendKind kind,
+                                                                       int width_px, int height_px,
+                                                                       int disparities,
+                                                                       const SgmOptions& sgm,
                                                                        std::string& error);
 
 }  // namespace navbox::stereo

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <string>
 
 #include "companion/stereo/daemon/stereo_output.hpp"

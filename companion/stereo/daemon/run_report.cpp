@@ -10,7 +10,8 @@ namespace {
 double seconds(const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; }
 
 nlohmann::json percentiles(const SampleSeries& s) {
-  return {{"p50", s.percentile(50)}, {"p99", s.percentile(99)}, {"max", s.max()}, {"frames", s.size()}};
+  return {
+      {"p50", s.percentile(50)}, {"p99", s.percentile(99)}, {"max", s.max()}, {"frames", s.size()}};
 }
 
 }  // namespace
@@ -21,9 +22,11 @@ CpuTime process_cpu_time() {
   return {seconds(u.ru_utime), seconds(u.ru_stime)};
 }
 
-nlohmann::json make_run_report(const RunFacts& f, const StereoLoopCounters& c, const StereoLoopSeries& s) {
+nlohmann::json make_run_report(const RunFacts& f, const StereoLoopCounters& c,
+                               const StereoLoopSeries& s) {
   nlohmann::json lost = nlohmann::json::object();
-  for (std::size_t i = 0; i < kLossReasonCount; ++i) lost[loss_reason_name(LossReason(i))] = c.lost[i];
+  for (std::size_t i = 0; i < kLossReasonCount; ++i)
+    lost[loss_reason_name(LossReason(i))] = c.lost[i];
   const double cpu_s = f.cpu.user_s + f.cpu.system_s;
   nlohmann::json per_frame = nlohmann::json::array();
   const std::vector<double> seq = s.trigger_seq.values();
@@ -63,7 +66,10 @@ nlohmann::json make_run_report(const RunFacts& f, const StereoLoopCounters& c, c
       {"latency_ms", percentiles(s.latency_ms)},
       {"wall_s", f.wall_s},
       {"rate_hz", f.wall_s > 0.0 ? double(c.pairs_out) / f.wall_s : 0.0},
-      {"cpu", {{"user_s", f.cpu.user_s}, {"system_s", f.cpu.system_s}, {"cores_busy", f.wall_s > 0.0 ? cpu_s / f.wall_s : 0.0}}},
+      {"cpu",
+       {{"user_s", f.cpu.user_s},
+        {"system_s", f.cpu.system_s},
+        {"cores_busy", f.wall_s > 0.0 ? cpu_s / f.wall_s : 0.0}}},
       {"density_percent",
        {{"median", s.density_percent.percentile(50)},
         {"min", s.density_percent.percentile(0)},
@@ -74,25 +80,30 @@ nlohmann::json make_run_report(const RunFacts& f, const StereoLoopCounters& c, c
 
 void print_run_summary(const nlohmann::json& r) {
   std::printf("navbox-stereo run: %s, %dx%d px, %d disparities, backend %s (%s), %d threads\n",
-              r["source"]["kind"].get<std::string>().c_str(), r["width_px"].get<int>(), r["height_px"].get<int>(),
-              r["disparities"].get<int>(), r["backend"].get<std::string>().c_str(),
-              r["simd"].get<std::string>().c_str(), r["threads"].get<int>());
-  std::printf("  frames in %llu, out %llu, lost %llu %s, missing triggers %llu, source timeouts %llu\n",
-              r["frames_in"].get<unsigned long long>(), r["frames_out"].get<unsigned long long>(),
-              r["lost_total"].get<unsigned long long>(), r["lost"].dump().c_str(),
-              r["missing_triggers"].get<unsigned long long>(), r["source_timeouts"].get<unsigned long long>());
+              r["source"]["kind"].get<std::string>().c_str(), r["width_px"].get<int>(),
+              r["height_px"].get<int>(), r["disparities"].get<int>(),
+              r["backend"].get<std::string>().c_str(), r["simd"].get<std::string>().c_str(),
+              r["threads"].get<int>());
+  std::printf(
+      "  frames in %llu, out %llu, lost %llu %s, missing triggers %llu, source timeouts %llu\n",
+      r["frames_in"].get<unsigned long long>(), r["frames_out"].get<unsigned long long>(),
+      r["lost_total"].get<unsigned long long>(), r["lost"].dump().c_str(),
+      r["missing_triggers"].get<unsigned long long>(),
+      r["source_timeouts"].get<unsigned long long>());
   const auto& st = r["stages_ms_median"];
   const auto& lat = r["latency_ms"];
-  std::printf("  %.1f Hz over %.1f s; median capture %.2f ms, rectify %.2f ms, match %.2f ms, publish %.2f ms\n",
-              r["rate_hz"].get<double>(), r["wall_s"].get<double>(), st["capture"].get<double>(),
-              st["rectify"].get<double>(),
-              st["match"].get<double>(), st["publish"].get<double>());
-  std::printf("  trigger->disparity latency p50 %.1f ms, p99 %.1f ms, max %.1f ms; CPU %.2f cores\n",
-              lat["p50"].get<double>(), lat["p99"].get<double>(), lat["max"].get<double>(),
-              r["cpu"]["cores_busy"].get<double>());
+  std::printf(
+      "  %.1f Hz over %.1f s; median capture %.2f ms, rectify %.2f ms, match %.2f ms, publish %.2f "
+      "ms\n",
+      r["rate_hz"].get<double>(), r["wall_s"].get<double>(), st["capture"].get<double>(),
+      st["rectify"].get<double>(), st["match"].get<double>(), st["publish"].get<double>());
+  std::printf(
+      "  trigger->disparity latency p50 %.1f ms, p99 %.1f ms, max %.1f ms; CPU %.2f cores\n",
+      lat["p50"].get<double>(), lat["p99"].get<double>(), lat["max"].get<double>(),
+      r["cpu"]["cores_busy"].get<double>());
   std::printf("  valid disparities per frame: median %.1f %%, min %.1f %%, max %.1f %%\n",
-              r["density_percent"]["median"].get<double>(), r["density_percent"]["min"].get<double>(),
-              r["density_percent"]["max"].get<double>());
+              r["density_percent"]["median"].get<double>(),
+              r["density_percent"]["min"].get<double>(), r["density_percent"]["max"].get<double>());
 }
 
 }  // namespace navbox::stereo

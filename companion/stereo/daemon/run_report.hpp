@@ -4,9 +4,8 @@
 // (--json) and as a summary on stdout.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "companion/stereo/daemon/stereo_loop.hpp"
@@ -32,12 +31,13 @@ struct RunFacts {
   int depth_every = 0;
   double fx_px = 0.0, baseline_m = 0.0;
   double wall_s = 0.0;
-  CpuTime cpu{};                      ///< over the run (after start-up)
-  std::uint64_t depth_samples = 0;    ///< depth images written
-  std::uint64_t write_failures = 0;   ///< DDS writes that failed
+  CpuTime cpu{};                     ///< over the run (after start-up)
+  std::uint64_t depth_samples = 0;   ///< depth images written
+  std::uint64_t write_failures = 0;  ///< DDS writes that failed
 };
 
-[[nodiscard]] nlohmann::json make_run_report(const RunFacts& facts, const StereoLoopCounters& counters,
+[[nodiscard]] nlohmann::json make_run_report(const RunFacts& facts,
+                                             const StereoLoopCounters& counters,
                                              const StereoLoopSeries& series);
 
 /// A few lines for a person, from the report.

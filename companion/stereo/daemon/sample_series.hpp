@@ -25,7 +25,9 @@ class SampleSeries {
   /// Every value ever added (the ring keeps the last size() of them).
   [[nodiscard]] std::size_t total() const { return total_; }
   /// The newest value (0 when none).
-  [[nodiscard]] double last() const { return size_ == 0 ? 0.0 : values_[(next_ + values_.size() - 1) % values_.size()]; }
+  [[nodiscard]] double last() const {
+    return size_ == 0 ? 0.0 : values_[(next_ + values_.size() - 1) % values_.size()];
+  }
   /// Largest value ever added (0 when none).
   [[nodiscard]] double max() const { return max_; }
 

@@ -18,11 +18,13 @@ double ms_since(std::int64_t t_ns, std::int64_t now_ns) { return double(now_ns -
 
 /// A header on the frame's pixels (no copy, no allocation).
 cv::Mat raw_image(const hal::ImageFrame& f) {
-  return cv::Mat(int(f.format.height_px), int(f.format.width_px), CV_8UC1, const_cast<std::uint8_t*>(f.pixels.data()),
-                 f.format.stride_bytes);
+  return cv::Mat(int(f.format.height_px), int(f.format.width_px), CV_8UC1,
+                 const_cast<std::uint8_t*>(f.pixels.data()), f.format.stride_bytes);
 }
 
-GreyImageView grey_view_of(const cv::Mat& m) { return {m.data, m.cols, m.rows, std::ptrdiff_t(m.step[0])}; }
+GreyImageView grey_view_of(const cv::Mat& m) {
+  return {m.data, m.cols, m.rows, std::ptrdiff_t(m.step[0])};
+}
 
 double valid_percent(const DisparityX16View& d) {
   std::size_t valid = 0;
@@ -35,8 +37,9 @@ double valid_percent(const DisparityX16View& d) {
 
 }  // namespace
 
-StereoLoop::StereoLoop(StereoFrameSource& source, const StereoRectifier& rectifier, DisparityBackend& backend,
-                       std::span<StereoOutput* const> outputs, const StereoLoopOptions& options)
+StereoLoop::StereoLoop(StereoFrameSource& source, const StereoRectifier& rectifier,
+                       DisparityBackend& backend, std::span<StereoOutput* const> outputs,
+                       const StereoLoopOptions& options)
     : source_(source),
       rectifier_(rectifier),
       backend_(backend),
@@ -60,7 +63,8 @@ StereoLoop::StereoLoop(StereoFrameSource& source, const StereoRectifier& rectifi
 bool StereoLoop::usable_format(const hal::ImageFrame& f) const {
   return f.format.pixel == hal::PixelFormat::kGrey8 && int(f.format.width_px) == size_.width &&
          int(f.format.height_px) == size_.height && f.format.stride_bytes >= f.format.width_px &&
-         f.pixels.data() != nullptr && f.pixels.size() >= std::size_t(f.format.stride_bytes) * f.format.height_px;
+         f.pixels.data() != nullptr &&
+         f.pixels.size() >= std::size_t(f.format.stride_bytes) * f.format.height_px;
 }
 
 void StereoLoop::drop(LossReason reason, const StereoFramePair& pair) {
@@ -82,7 +86,8 @@ void StereoLoop::capture_and_rectify() {
       return;
     case FrameSourceStatus::kError:
       counters_.count(LossReason::kSourceError);
-      std::fprintf(stderr, "navbox-stereo: %s source: %s (pair dropped)\n", source_.name(), source_.error_detail());
+      std::fprintf(stderr, "navbox-stereo: %s source: %s (pair dropped)\n", source_.name(),
+                   source_.error_detail());
       return;
     case FrameSourceStatus::kPair:
       break;
@@ -99,13 +104,14 @@ void StereoLoop::capture_and_rectify() {
   if (!usable_format(pair.left) || !usable_format(pair.right)) {
     if (!bad_format_logged_) {
       bad_format_logged_ = true;
-      std::fprintf(stderr,
-                   "navbox-stereo: frames of %ux%u / %ux%u px (stride %u / %u) from the %s source, but the "
-                   "calibration is for %dx%d px 8-bit grey: such pairs are dropped; give the calibration of "
-                   "this camera pair\n",
-                   pair.left.format.width_px, pair.left.format.height_px, pair.right.format.width_px,
-                   pair.right.format.height_px, pair.left.format.stride_bytes, pair.right.format.stride_bytes,
-                   source_.name(), size_.width, size_.height);
+      std::fprintf(
+          stderr,
+          "navbox-stereo: frames of %ux%u / %ux%u px (stride %u / %u) from the %s source, but the "
+          "calibration is for %dx%d px 8-bit grey: such pairs are dropped; give the calibration of "
+          "this camera pair\n",
+          pair.left.format.width_px, pair.left.format.height_px, pair.right.format.width_px,
+          pair.right.format.height_px, pair.left.format.stride_bytes,
+          pair.right.format.stride_bytes, source_.name(), size_.width, size_.height);
     }
     drop(LossReason::kBadFormat, pair);
     return;
@@ -151,11 +157,13 @@ bool StereoLoop::submit_staged() {
   staged_ = -1;
   switch (status) {
     case BackendStatus::kOk:
-      in_flight_[std::size_t((in_flight_head_ + in_flight_count_) % int(in_flight_.size()))] = index;
+      in_flight_[std::size_t((in_flight_head_ + in_flight_count_) % int(in_flight_.size()))] =
+          index;
       ++in_flight_count_;
       if (backend_down_) {
         backend_down_ = false;
-        std::fprintf(stderr, "navbox-stereo: the %s disparity backend takes pairs again\n", backend_.name());
+        std::fprintf(stderr, "navbox-stereo: the %s disparity backend takes pairs again\n",
+                     backend_.name());
       }
       return true;
     case BackendStatus::kDown:
@@ -166,8 +174,8 @@ bool StereoLoop::submit_staged() {
     default:
       free_slots_.push_back(index);
       counters_.count(LossReason::kBackendError);
-      std::fprintf(stderr, "navbox-stereo: the %s backend refused trigger %" PRIu64 ": %s\n", backend_.name(),
-                   slot.trigger_seq, describe(status));
+      std::fprintf(stderr, "navbox-stereo: the %s backend refused trigger %" PRIu64 ": %s\n",
+                   backend_.name(), slot.trigger_seq, describe(status));
       return true;
   }
 }
@@ -177,10 +185,11 @@ void StereoLoop::backend_went_down() {
   if (!backend_down_) {
     backend_down_ = true;
     ++counters_.backend_down_events;
-    std::fprintf(stderr,
-                 "navbox-stereo: the %s disparity backend is down (%s); its pairs are counted as lost and "
-                 "each new pair is offered to it again\n",
-                 backend_.name(), describe(BackendStatus::kDown));
+    std::fprintf(
+        stderr,
+        "navbox-stereo: the %s disparity backend is down (%s); its pairs are counted as lost and "
+        "each new pair is offered to it again\n",
+        backend_.name(), describe(BackendStatus::kDown));
   }
 }
 
@@ -198,11 +207,19 @@ void StereoLoop::collect_oldest() {
   DisparityStamp stamp;
   const BackendStatus status = backend_.collect(options_.collect_timeout_ns, stamp, disparity);
   switch (status) {
-    case BackendStatus::kOk: break;
-    case BackendStatus::kTimeout: ++counters_.backend_timeouts; return;
-    case BackendStatus::kDown: backend_went_down(); return;
-    case BackendStatus::kEmpty: forget_in_flight(LossReason::kBackendError); return;
-    default: break;
+    case BackendStatus::kOk:
+      break;
+    case BackendStatus::kTimeout:
+      ++counters_.backend_timeouts;
+      return;
+    case BackendStatus::kDown:
+      backend_went_down();
+      return;
+    case BackendStatus::kEmpty:
+      forget_in_flight(LossReason::kBackendError);
+      return;
+    default:
+      break;
   }
   // The backend answers oldest first; a pair older than its answer was mislaid.
   while (in_flight_count_ > 0) {
@@ -251,7 +268,8 @@ bool StereoLoop::step() {
   if (staged_ >= 0 && in_flight_count_ < backend_.pipeline_depth()) submitted = submit_staged();
   if (!submitted && in_flight_count_ > 0) collect_oldest();
   const std::int64_t now_ns = monotonic_ns();
-  if (options_.progress_period_s > 0.0 && double(now_ns - last_progress_ns_) * 1e-9 >= options_.progress_period_s) {
+  if (options_.progress_period_s > 0.0 &&
+      double(now_ns - last_progress_ns_) * 1e-9 >= options_.progress_period_s) {
     print_progress(now_ns, false);
   }
   return !(source_ended_ && staged_ < 0 && in_flight_count_ == 0);
@@ -278,10 +296,11 @@ void StereoLoop::run(const std::atomic<bool>& stop) {
 
 void StereoLoop::print_progress(std::int64_t now_ns, bool final_line) {
   const double dt_s = double(now_ns - last_progress_ns_) * 1e-9;
-  const double rate_hz = dt_s > 0.0 ? double(counters_.pairs_out - pairs_out_at_last_progress_) / dt_s : 0.0;
+  const double rate_hz =
+      dt_s > 0.0 ? double(counters_.pairs_out - pairs_out_at_last_progress_) / dt_s : 0.0;
   std::fprintf(stderr,
-               "navbox-stereo%s: t=%.1fs pairs in=%" PRIu64 " out=%" PRIu64 " lost=%" PRIu64 " missing=%" PRIu64
-               " %.1f Hz latency %.1f ms density %.1f %%%s\n",
+               "navbox-stereo%s: t=%.1fs pairs in=%" PRIu64 " out=%" PRIu64 " lost=%" PRIu64
+               " missing=%" PRIu64 " %.1f Hz latency %.1f ms density %.1f %%%s\n",
                final_line ? " (end)" : "", double(now_ns - start_ns_) * 1e-9, counters_.pairs_in,
                counters_.pairs_out, counters_.lost_total(), counters_.missing_triggers, rate_hz,
                series_.latency_ms.last(), series_.density_percent.last(),

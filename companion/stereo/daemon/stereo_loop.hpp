@@ -19,11 +19,10 @@
 // are made here (the outputs make their own buffers when they are opened).
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <span>
 #include <vector>
 
@@ -38,20 +37,26 @@
 namespace navbox::stereo {
 
 struct StereoLoopOptions {
-  std::int64_t source_timeout_ns = 100'000'000;    ///< wait for a pair when nothing is in flight
-  std::int64_t collect_timeout_ns = 1'000'000'000; ///< wait for the oldest disparity
-  std::int64_t stop_drain_ns = 2'000'000'000;      ///< how long a stop waits for pairs in flight
-  double progress_period_s = 1.0;                  ///< progress line on stderr; <= 0: none
-  std::size_t series_capacity = 65536;             ///< frames kept for the report's percentiles
-  std::uint64_t max_pairs = 0;                     ///< stop capturing after this many pairs (0: never)
+  std::int64_t source_timeout_ns = 100'000'000;     ///< wait for a pair when nothing is in flight
+  std::int64_t collect_timeout_ns = 1'000'000'000;  ///< wait for the oldest disparity
+  std::int64_t stop_drain_ns = 2'000'000'000;       ///< how long a stop waits for pairs in flight
+  double progress_period_s = 1.0;                   ///< progress line on stderr; <= 0: none
+  std::size_t series_capacity = 65536;              ///< frames kept for the report's percentiles
+  std::uint64_t max_pairs = 0;  ///< stop capturing after this many pairs (0: never)
 };
 
 /// Per-frame measurements, the most recent series_capacity of each.
 struct StereoLoopSeries {
   explicit StereoLoopSeries(std::size_t capacity)
-      : capture_ms(capacity), rectify_ms(capacity), match_ms(capacity), publish_ms(capacity), latency_ms(capacity),
-        density_percent(capacity), trigger_seq(capacity) {}
-  SampleSeries capture_ms;       ///< the source's next() that delivered a pair (a recording: reading its files)
+      : capture_ms(capacity),
+        rectify_ms(capacity),
+        match_ms(capacity),
+        publish_ms(capacity),
+        latency_ms(capacity),
+        density_percent(capacity),
+        trigger_seq(capacity) {}
+  SampleSeries
+      capture_ms;  ///< the source's next() that delivered a pair (a recording: reading its files)
   SampleSeries rectify_ms;       ///< both views
   SampleSeries match_ms;         ///< submit to disparity ready (DisparityStamp::match_ms; with the
                                  ///< in-process backend it includes capturing the next pair)
@@ -105,12 +110,12 @@ class StereoLoop {
   StereoLoopOptions options_;
   cv::Size size_;
 
-  std::vector<Slot> slots_;         // pipeline_depth() + 1
-  std::vector<int> free_slots_;     // a stack, capacity slots_.size()
-  std::vector<int> in_flight_;      // FIFO ring of slot indices, oldest first
+  std::vector<Slot> slots_;      // pipeline_depth() + 1
+  std::vector<int> free_slots_;  // a stack, capacity slots_.size()
+  std::vector<int> in_flight_;   // FIFO ring of slot indices, oldest first
   int in_flight_head_ = 0;
   int in_flight_count_ = 0;
-  int staged_ = -1;                 // rectified, not submitted yet
+  int staged_ = -1;  // rectified, not submitted yet
   std::vector<std::int16_t> disparity_;
 
   TriggerOrder trigger_order_;

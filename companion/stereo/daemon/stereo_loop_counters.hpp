@@ -22,15 +22,24 @@ enum class LossReason : std::uint8_t {
 
 [[nodiscard]] constexpr const char* loss_reason_name(LossReason r) {
   switch (r) {
-    case LossReason::kSourceError: return "source_error";
-    case LossReason::kBadFormat: return "bad_format";
-    case LossReason::kTriggerMismatch: return "trigger_mismatch";
-    case LossReason::kDuplicateTrigger: return "duplicate_trigger";
-    case LossReason::kOutOfOrderTrigger: return "out_of_order_trigger";
-    case LossReason::kBackendDown: return "backend_down";
-    case LossReason::kBackendError: return "backend_error";
-    case LossReason::kStopped: return "stopped";
-    case LossReason::kCount: break;
+    case LossReason::kSourceError:
+      return "source_error";
+    case LossReason::kBadFormat:
+      return "bad_format";
+    case LossReason::kTriggerMismatch:
+      return "trigger_mismatch";
+    case LossReason::kDuplicateTrigger:
+      return "duplicate_trigger";
+    case LossReason::kOutOfOrderTrigger:
+      return "out_of_order_trigger";
+    case LossReason::kBackendDown:
+      return "backend_down";
+    case LossReason::kBackendError:
+      return "backend_error";
+    case LossReason::kStopped:
+      return "stopped";
+    case LossReason::kCount:
+      break;
   }
   return "unknown";
 }
@@ -41,12 +50,12 @@ struct StereoLoopCounters {
   std::uint64_t pairs_in = 0;   ///< pairs the source delivered
   std::uint64_t pairs_out = 0;  ///< pairs matched and handed to the outputs
   std::array<std::uint64_t, kLossReasonCount> lost{};
-  std::uint64_t output_failures = 0;     ///< StereoOutput::publish() calls that failed
-  std::uint64_t missing_triggers = 0;    ///< trigger_seq gaps: pairs the source never delivered
-  std::uint64_t source_timeouts = 0;     ///< waits for a pair that timed out
-  double longest_source_gap_ms = 0.0;    ///< longest time between two delivered pairs
-  std::uint64_t backend_down_events = 0; ///< times the backend went from up to down
-  std::uint64_t backend_timeouts = 0;    ///< collects that timed out (the pair stays in flight)
+  std::uint64_t output_failures = 0;      ///< StereoOutput::publish() calls that failed
+  std::uint64_t missing_triggers = 0;     ///< trigger_seq gaps: pairs the source never delivered
+  std::uint64_t source_timeouts = 0;      ///< waits for a pair that timed out
+  double longest_source_gap_ms = 0.0;     ///< longest time between two delivered pairs
+  std::uint64_t backend_down_events = 0;  ///< times the backend went from up to down
+  std::uint64_t backend_timeouts = 0;     ///< collects that timed out (the pair stays in flight)
 
   [[nodiscard]] std::uint64_t lost_total() const {
     std::uint64_t n = 0;
@@ -54,7 +63,9 @@ struct StereoLoopCounters {
     return n;
   }
   void count(LossReason r, std::uint64_t n = 1) { lost[static_cast<std::size_t>(r)] += n; }
-  [[nodiscard]] std::uint64_t lost_by(LossReason r) const { return lost[static_cast<std::size_t>(r)]; }
+  [[nodiscard]] std::uint64_t lost_by(LossReason r) const {
+    return lost[static_cast<std::size_t>(r)];
+  }
 };
 
 }  // namespace navbox::stereo

@@ -15,17 +15,19 @@ std::int64_t monotonic_ns() {
 }
 
 void sleep_until_ns(std::int64_t t_ns) {
-  const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
+  const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000),
+                    static_cast<long>(t_ns % 1'000'000'000)};
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
   }
 }
 
-hal::ImageFrame frame_of(const cv::Mat& image, std::uint64_t trigger_seq, std::int64_t exposure_start_ns) {
+hal::ImageFrame frame_of(const cv::Mat& image, std::uint64_t trigger_seq,
+                         std::int64_t exposure_start_ns) {
   hal::ImageFrame f;
   f.info.trigger_seq = trigger_seq;
   f.info.exposure_start_ns = exposure_start_ns;
-  f.format = {static_cast<std::uint32_t>(image.cols), static_cast<std::uint32_t>(image.rows), hal::PixelFormat::kGrey8,
-              static_cast<std::uint32_t>(image.step[0])};
+  f.format = {static_cast<std::uint32_t>(image.cols), static_cast<std::uint32_t>(image.rows),
+              hal::PixelFormat::kGrey8, static_cast<std::uint32_t>(image.step[0])};
   f.pixels = {image.data, image.step[0] * std::size_t(image.rows)};
   return f;
 }
@@ -35,7 +37,8 @@ hal::ImageFrame frame_of(const cv::Mat& image, std::uint64_t trigger_seq, std::i
 EurocFrameSource::EurocFrameSource(const std::string& dataset_dir, const ReplayPace& pace)
     : dataset_(dataset_dir), pace_(pace) {
   if (dataset_.pairs().empty()) {
-    throw DatasetError(dataset_.mav0_dir() + ": no cam0 image has a cam1 partner; nothing to replay");
+    throw DatasetError(dataset_.mav0_dir() +
+                       ": no cam0 image has a cam1 partner; nothing to replay");
   }
   if (pace_.mode == ReplayPace::Mode::kFixedRate && !(pace_.rate_hz > 0.0)) {
     throw DatasetError("the replay rate must be above 0 Hz");

@@ -9,10 +9,9 @@
 // recording is a test and replay source, not the flight path.
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "companion/stereo/source/euroc_stereo_dataset.hpp"

@@ -42,8 +42,10 @@ class FailingDisparityBackend final : public DisparityBackend {
     if (pair.left.width_px != w || pair.left.height_px != h) return BackendStatus::kSizeMismatch;
     Slot& s = slots_[std::size_t((head_ + count_) % int(slots_.size()))];
     for (int y = 0; y < h; ++y) {
-      std::memcpy(s.left.data() + std::size_t(y) * std::size_t(w), pair.left.row(y), std::size_t(w));
-      std::memcpy(s.right.data() + std::size_t(y) * std::size_t(w), pair.right.row(y), std::size_t(w));
+      std::memcpy(s.left.data() + std::size_t(y) * std::size_t(w), pair.left.row(y),
+                  std::size_t(w));
+      std::memcpy(s.right.data() + std::size_t(y) * std::size_t(w), pair.right.row(y),
+                  std::size_t(w));
     }
     s.stamp = {pair.trigger_seq, pair.exposure_start_ns, 0.0};
     ++count_;
@@ -51,12 +53,14 @@ class FailingDisparityBackend final : public DisparityBackend {
     return BackendStatus::kOk;
   }
 
-  BackendStatus collect(std::int64_t /*timeout_ns*/, DisparityStamp& stamp, const DisparityX16View& disparity) override {
+  BackendStatus collect(std::int64_t /*timeout_ns*/, DisparityStamp& stamp,
+                        const DisparityX16View& disparity) override {
     if (down_) return BackendStatus::kDown;
     if (count_ == 0) return BackendStatus::kEmpty;
     const Slot& s = slots_[std::size_t(head_)];
     const int w = matcher_.width_px(), h = matcher_.height_px();
-    if (matcher_.match({s.left.data(), w, h, w}, {s.right.data(), w, h, w}, disparity) != MatchStatus::kOk) {
+    if (matcher_.match({s.left.data(), w, h, w}, {s.right.data(), w, h, w}, disparity) !=
+        MatchStatus::kOk) {
       return BackendStatus::kSizeMismatch;
     }
     stamp = s.stamp;

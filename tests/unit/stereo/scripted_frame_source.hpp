@@ -5,10 +5,9 @@
 // Every delivered pair is written to an optional call log ("next 3").
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <chrono>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,7 +19,9 @@ namespace navbox::stereo::test {
 class ScriptedFrameSource final : public StereoFrameSource {
  public:
   ScriptedFrameSource(cv::Mat left, cv::Mat right)
-      : left_(std::move(left)), right_(std::move(right)), wrong_size_(left_.rows / 2, left_.cols / 2, CV_8UC1, cv::Scalar(0)) {}
+      : left_(std::move(left)),
+        right_(std::move(right)),
+        wrong_size_(left_.rows / 2, left_.cols / 2, CV_8UC1, cv::Scalar(0)) {}
 
   void add_pair(std::uint64_t seq) { add_pair(seq, seq); }
   void add_pair(std::uint64_t left_seq, std::uint64_t right_seq) {
@@ -49,7 +50,8 @@ class ScriptedFrameSource final : public StereoFrameSource {
     const Event& e = script_[next_];
     switch (e.kind) {
       case Event::kTimeout:
-        if (timeout_ns == 0) return FrameSourceStatus::kTimeout;  // a poll: the camera is still silent
+        if (timeout_ns == 0)
+          return FrameSourceStatus::kTimeout;  // a poll: the camera is still silent
         ++next_;
         std::this_thread::sleep_for(std::chrono::milliseconds(e.sleep_ms));
         return FrameSourceStatus::kTimeout;
@@ -62,7 +64,8 @@ class ScriptedFrameSource final : public StereoFrameSource {
       case Event::kNotGrey8: {
         ++next_;
         const FrameSourceStatus s = deliver(left_, right_, e.left_seq, e.right_seq, pair);
-        pair.left.format.pixel = static_cast<hal::PixelFormat>(7);  // no grey format the daemon knows
+        pair.left.format.pixel =
+            static_cast<hal::PixelFormat>(7);  // no grey format the daemon knows
         return s;
       }
       case Event::kPair:
@@ -85,8 +88,8 @@ class ScriptedFrameSource final : public StereoFrameSource {
     int sleep_ms = 0;
   };
 
-  FrameSourceStatus deliver(const cv::Mat& l, const cv::Mat& r, std::uint64_t left_seq, std::uint64_t right_seq,
-                            StereoFramePair& pair) {
+  FrameSourceStatus deliver(const cv::Mat& l, const cv::Mat& r, std::uint64_t left_seq,
+                            std::uint64_t right_seq, StereoFramePair& pair) {
     pair.left = frame(l, left_seq);
     pair.right = frame(r, right_seq);
     pair.trigger_monotonic_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -100,7 +103,8 @@ class ScriptedFrameSource final : public StereoFrameSource {
     hal::ImageFrame f;
     f.info.trigger_seq = seq;
     f.info.exposure_start_ns = std::int64_t(seq) * 50'000'000;
-    f.format = {std::uint32_t(m.cols), std::uint32_t(m.rows), hal::PixelFormat::kGrey8, std::uint32_t(m.step[0])};
+    f.format = {std::uint32_t(m.cols), std::uint32_t(m.rows), hal::PixelFormat::kGrey8,
+                std::uint32_t(m.step[0])};
     f.pixels = {m.data, m.step[0] * std::size_t(m.rows)};
     return f;
   }

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
-
 #include <string>
 
 #include "companion/stereo/run_command.hpp"
@@ -23,7 +22,8 @@ struct TinyEuroc {
     for (const char* cam : {"cam0", "cam1"}) {
       std::filesystem::create_directories(dir.path() / "mav0" / cam / "data");
       cv::imwrite((dir.path() / "mav0" / cam / "data" / "100.png").string(), image);
-      dir.write(std::string("mav0/") + cam + "/data.csv", "#timestamp [ns],filename\n100,100.png\n");
+      dir.write(std::string("mav0/") + cam + "/data.csv",
+                "#timestamp [ns],filename\n100,100.png\n");
     }
   }
   [[nodiscard]] std::string path() const { return dir.path().string(); }
@@ -56,13 +56,14 @@ void expect_refusal(const Outcome& r, const std::string& what, const std::string
 }
 
 TEST(StereoRunStartUp, AMissingDatasetIsRefused) {
-  expect_refusal(run(euroc_options("/nonexistent/euroc", "")), "/nonexistent/euroc", "give --source euroc the folder");
+  expect_refusal(run(euroc_options("/nonexistent/euroc", "")), "/nonexistent/euroc",
+                 "give --source euroc the folder");
 }
 
 TEST(StereoRunStartUp, AMissingCalibrationIsRefused) {
   const TinyEuroc euroc;  // has no sensor.yaml: the default calibration is absent too
-  expect_refusal(run(euroc_options(euroc.path(), "/nonexistent/camchain.yaml")), "missing calibration file",
-                 "give --calib");
+  expect_refusal(run(euroc_options(euroc.path(), "/nonexistent/camchain.yaml")),
+                 "missing calibration file", "give --calib");
   expect_refusal(run(euroc_options(euroc.path(), "")), "sensor.yaml", "give --calib");
 }
 
@@ -74,15 +75,17 @@ TEST(StereoRunStartUp, AMalformedCalibrationIsRefused) {
 
 TEST(StereoRunStartUp, ACalibrationThatCannotRectifyIsRefused) {
   const TinyEuroc euroc;
-  const std::string swapped = testing::replaced(testing::read_text(testing::fixture("kalibr_camchain.yaml")),
-                                                "-0.110073808127", "0.110073808127");
+  const std::string swapped =
+      testing::replaced(testing::read_text(testing::fixture("kalibr_camchain.yaml")),
+                        "-0.110073808127", "0.110073808127");
   const std::string calib = euroc.dir.write("camchain.yaml", swapped);
   expect_refusal(run(euroc_options(euroc.path(), calib)), "cannot rectify", "swap cam0 and cam1");
 }
 
 TEST(StereoRunStartUp, TheOffloadBackendIsRefusedUntilItIsBuiltIn) {
   const TinyEuroc euroc;
-  RunCommandOptions o = euroc_options(euroc.path(), testing::fixture("kalibr_camchain.yaml").string());
+  RunCommandOptions o =
+      euroc_options(euroc.path(), testing::fixture("kalibr_camchain.yaml").string());
   o.backend = "offload";
   expect_refusal(run(o), "--backend offload", "use --backend cpu");
 }
@@ -95,7 +98,8 @@ TEST(StereoRunStartUp, TheSimSourceIsRefusedUntilItIsBuiltIn) {
 
 TEST(StereoRunStartUp, AMatcherThatCannotBeBuiltIsRefused) {
   const TinyEuroc euroc;
-  RunCommandOptions o = euroc_options(euroc.path(), testing::fixture("kalibr_camchain.yaml").string());
+  RunCommandOptions o =
+      euroc_options(euroc.path(), testing::fixture("kalibr_camchain.yaml").string());
   o.disparities = 100;
   const Outcome r = run(o);
   EXPECT_EQ(r.status, 2) << r.message;

@@ -41,7 +41,9 @@ struct LoopUnderTest {
   }
 };
 
-CpuSgmBackend cpu_backend() { return {kLoopWidthPx, kLoopHeightPx, kLoopDisparities, {.threads = 1}}; }
+CpuSgmBackend cpu_backend() {
+  return {kLoopWidthPx, kLoopHeightPx, kLoopDisparities, {.threads = 1}};
+}
 
 TEST(StereoLoop, PublishesEveryPairOnceInTriggerOrder) {
   LoopUnderTest t;
@@ -64,8 +66,8 @@ TEST(StereoLoop, RectifiesAndSubmitsTheNextPairBeforeCollectingOfADepthOneBacken
   FailingDisparityBackend backend(kLoopWidthPx, kLoopHeightPx, kLoopDisparities, 1);
   backend.log_to(&log);
   t.run_to_end(backend);
-  EXPECT_EQ(log, (std::vector<std::string>{"next 0", "submit 0", "next 1", "collect 0", "submit 1", "next 2",
-                                           "collect 1", "submit 2", "collect 2"}));
+  EXPECT_EQ(log, (std::vector<std::string>{"next 0", "submit 0", "next 1", "collect 0", "submit 1",
+                                           "next 2", "collect 1", "submit 2", "collect 2"}));
 }
 
 TEST(StereoLoop, KeepsTwoPairsInFlightInADepthTwoBackend) {
@@ -76,8 +78,9 @@ TEST(StereoLoop, KeepsTwoPairsInFlightInADepthTwoBackend) {
   FailingDisparityBackend backend(kLoopWidthPx, kLoopHeightPx, kLoopDisparities, 2);
   backend.log_to(&log);
   t.run_to_end(backend);
-  EXPECT_EQ(log, (std::vector<std::string>{"next 0", "submit 0", "next 1", "submit 1", "next 2", "collect 0",
-                                           "submit 2", "next 3", "collect 1", "submit 3", "collect 2", "collect 3"}));
+  EXPECT_EQ(log, (std::vector<std::string>{"next 0", "submit 0", "next 1", "submit 1", "next 2",
+                                           "collect 0", "submit 2", "next 3", "collect 1",
+                                           "submit 3", "collect 2", "collect 3"}));
   EXPECT_EQ(t.output.trigger_seq, (Seqs{0, 1, 2, 3}));
 }
 
@@ -170,7 +173,9 @@ TEST(StereoLoopBadInput, ABackendThatGoesDownLosesItsPairsIsLoggedOnceAndTheLoop
   EXPECT_EQ(c.pairs_out + c.lost_total(), kPairs);
   EXPECT_EQ(t.output.trigger_seq, (Seqs{0, 1, 7, 8, 9, 10, 11}));
   std::size_t down_lines = 0;
-  for (std::size_t at = err.find("is down"); at != std::string::npos; at = err.find("is down", at + 1)) ++down_lines;
+  for (std::size_t at = err.find("is down"); at != std::string::npos;
+       at = err.find("is down", at + 1))
+    ++down_lines;
   EXPECT_EQ(down_lines, 1u) << err;
   EXPECT_NE(err.find("takes pairs again"), std::string::npos) << err;
 }
@@ -203,7 +208,8 @@ TEST(StereoLoop, AStopDrainsThePairsInFlight) {
   EXPECT_GT(c.pairs_out, 2u);
   EXPECT_EQ(c.pairs_out, c.pairs_in);
   EXPECT_EQ(loop.in_flight(), 0);
-  for (std::size_t i = 0; i < t.output.trigger_seq.size(); ++i) EXPECT_EQ(t.output.trigger_seq[i], i);
+  for (std::size_t i = 0; i < t.output.trigger_seq.size(); ++i)
+    EXPECT_EQ(t.output.trigger_seq[i], i);
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ TEST(StereoLoopNoAllocation, CaptureRectifyMatchAndDdsPublishAllocateNothingPerF
   o.progress_period_s = 0.0;
   o.series_capacity = 64;  // the rings wrap during the counted frames
   StereoLoop loop(source, rectifier, backend, outputs, o);
-  for (int i = 0; i < 8; ++i) ASSERT_TRUE(loop.step());  // start-up: first frames through every stage
+  for (int i = 0; i < 8; ++i)
+    ASSERT_TRUE(loop.step());  // start-up: first frames through every stage
 
   const std::uint64_t out_before = loop.counters().pairs_out;
   executive::AllocationScope scope;
