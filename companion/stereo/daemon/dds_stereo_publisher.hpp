@@ -7,8 +7,9 @@
 // The three samples and their data buffers are made once in open(); each
 // publish() copies the images into them and writes them (dds_write
 // serializes a copy, so the buffers are reused at once). navbox allocates
-// nothing per frame here; Cyclone's write path takes its serialization
-// buffers from malloc inside libddsc.
+// nothing per frame here; Cyclone's write path does, inside libddsc: 4
+// malloc/realloc calls per dds_write of these samples on the calling thread
+// (the serialized copy is larger than Cyclone's 256-byte serdata pool).
 #pragma once
 
 #include <array>

@@ -3,7 +3,8 @@
 // in-process SGM backend (two threads), the DDS samples filled and written
 // (left_rect, disparity and depth every frame) — counted with the
 // project's counting allocator on the loop's thread. Cyclone's own buffers
-// come from malloc inside libddsc and are not seen by the counter.
+// come from malloc inside libddsc (4 calls per dds_write of these samples)
+// and are not seen by the counter.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
