@@ -67,6 +67,8 @@ std::unique_ptr<StereoFrameSource> open_frame_source(const RunCommandOptions& o,
     }
   }
   if (kind == "sim") {
+    // Two mock::MockCamera with the simulator's rendered sensors, behind a
+    // CameraPairFrameSource (source/camera_pair_frame_source.hpp).
     error =
         "--source sim (the simulator's rendered cameras at rt/navbox/sim_camera_pose) is not built "
         "into this "

@@ -33,11 +33,12 @@ gtest_discover_tests(navbox-test-stereo-sgm DISCOVERY_TIMEOUT 60)
 
 # navbox-test-stereo-daemon-loop: the stereo daemon's loop on scripted
 # sources and a backend that fails on command, its allocations per frame
-# with the DDS output, the EuRoC recording as its frame source, and
+# with the DDS output, the EuRoC recording and a pair of (mock) cameras as
+# its frame sources, and
 # navbox-stereo run's start-up refusals.
 add_executable(navbox-test-stereo-daemon-loop test_stereo_loop.cpp test_stereo_loop_no_allocation.cpp test_run_command.cpp
-                                             test_euroc_frame_source.cpp)
-target_link_libraries(navbox-test-stereo-daemon-loop PRIVATE navbox_stereo_run_command navbox_stereo_io navbox_alloc_counter
+                                             test_euroc_frame_source.cpp test_camera_pair_frame_source.cpp)
+target_link_libraries(navbox-test-stereo-daemon-loop PRIVATE navbox_stereo_run_command navbox_stereo_io navbox_mock_camera navbox_alloc_counter
                                                              opencv_imgcodecs GTest::gtest_main)
 target_compile_definitions(navbox-test-stereo-daemon-loop PRIVATE NAVBOX_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                                                   NAVBOX_STEREO_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
