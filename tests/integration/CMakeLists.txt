@@ -25,4 +25,4 @@ target_compile_definitions(navbox-test-stereo-daemon PRIVATE
   NAVBOX_SHARED_DATA_DIR="${NAVBOX_SHARED_DATA_DIR}")
 add_dependencies(navbox-test-stereo-daemon navbox-stereo)
 navbox_target_defaults(navbox-test-stereo-daemon)
-gtest_discover_tests(navbox-test-stereo-daemon DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 40)
+gtest_discover_tests(navbox-test-stereo-daemon DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)

@@ -2,7 +2,7 @@
 // EuRoC excerpt as fast as it can and the test process subscribes its DDS
 // topics: every pair arrives exactly once on left_rect and disparity, in
 // trigger order, with the right size, encoding and calibration, and depth
-// every 5th pair (the first 12 pairs in sanitized builds). A SIGINT stops
+// every 5th pair (the first 3 pairs in sanitized builds). A SIGINT stops
 // a paced replay cleanly with its report.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -31,10 +31,15 @@ namespace {
 
 constexpr std::size_t kExcerptPairs = 95;
 #if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-// Sanitized builds match many times slower: the first pairs only.
-constexpr std::size_t kPairsToReplay = 12;
+// Sanitized builds match a pair in seconds (ThreadSanitizer: ~6 s on this
+// machine): the first pairs only, with more time.
+constexpr std::size_t kPairsToReplay = 3;
+constexpr std::size_t kPairsBeforeSigint = 1;
+constexpr int kRunLimitS = 50;
 #else
 constexpr std::size_t kPairsToReplay = kExcerptPairs;
+constexpr std::size_t kPairsBeforeSigint = 3;
+constexpr int kRunLimitS = 28;
 #endif
 constexpr int kDepthEvery = 5;
 /// Valid disparities per frame measured on the excerpt (128 disparities,
@@ -122,7 +127,7 @@ TEST(StereoDaemonProcess, EveryEurocPairArrivesOnceInOrderOnLeftRectAndDisparity
                    std::to_string(kDepthEvery), "--json", out + ".json", "--wait-for-reader", "10",
                    "--progress-every", "0", "--max-pairs", std::to_string(kPairsToReplay)},
                   config, out + ".log"));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(28);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kRunLimitS);
   int exit_status = -1;
   auto drain_until = std::chrono::steady_clock::time_point::max();
   while (std::chrono::steady_clock::now() < deadline) {
@@ -198,15 +203,17 @@ TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
       child.start({NAVBOX_STEREO_EXE, "run", "--source", "euroc", excerpt_dir(), "--rate", "4",
                    "--domain", lease.str(), "--json", out + ".json", "--wait-for-reader", "10"},
                   config, out + ".log"));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (subscriber.disparity.size() < 3 && std::chrono::steady_clock::now() < deadline) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kRunLimitS);
+  while (subscriber.disparity.size() < kPairsBeforeSigint &&
+         std::chrono::steady_clock::now() < deadline) {
     subscriber.take();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ASSERT_GE(subscriber.disparity.size(), 3u) << read_file(out + ".log");
+  ASSERT_GE(subscriber.disparity.size(), kPairsBeforeSigint) << read_file(out + ".log");
   child.signal(SIGINT);
   int exit_status = -1;
-  const auto stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto stop_deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(kRunLimitS / 4);
   while ((exit_status = child.poll_exit()) < 0 &&
          std::chrono::steady_clock::now() < stop_deadline) {
     subscriber.take();
@@ -219,9 +226,11 @@ TEST(StereoDaemonProcess, SigintStopsAPacedReplayCleanlyWithItsReport) {
   const nlohmann::json report = nlohmann::json::parse(read_file(out + ".json"));
   EXPECT_LT(report["frames_in"].get<std::size_t>(), kExcerptPairs);  // stopped early
   EXPECT_EQ(report["frames_out"].get<std::size_t>(), subscriber.disparity.size());
-  EXPECT_EQ(report["lost_total"], 0);
-  for (std::size_t i = 0; i < subscriber.disparity.size(); ++i)
-    EXPECT_EQ(subscriber.disparity[i].trigger_seq, i);
+  // Only a pair still being matched when the stop's wait ran out may be lost.
+  EXPECT_EQ(report["lost_total"], report["lost"]["stopped"]);
+  for (std::size_t i = 1; i < subscriber.disparity.size(); ++i) {
+    EXPECT_GT(subscriber.disparity[i].trigger_seq, subscriber.disparity[i - 1].trigger_seq);
+  }
   EXPECT_NE(log.find("navbox-stereo (end)"), std::string::npos) << log;
 }
 

@@ -5,6 +5,8 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include "companion/stereo/daemon/disparity_density.hpp"
+
 namespace navbox::stereo {
 namespace {
 
@@ -24,15 +26,6 @@ cv::Mat raw_image(const hal::ImageFrame& f) {
 
 GreyImageView grey_view_of(const cv::Mat& m) {
   return {m.data, m.cols, m.rows, std::ptrdiff_t(m.step[0])};
-}
-
-double valid_percent(const DisparityX16View& d) {
-  std::size_t valid = 0;
-  for (int y = 0; y < d.height_px; ++y) {
-    const std::int16_t* row = d.row(y);
-    for (int x = 0; x < d.width_px; ++x) valid += row[x] != kInvalidDisparityX16 ? 1u : 0u;
-  }
-  return 100.0 * double(valid) / double(std::size_t(d.width_px) * std::size_t(d.height_px));
 }
 
 }  // namespace
@@ -248,7 +241,7 @@ void StereoLoop::publish(const Slot& slot, double match_ms) {
   result.trigger_monotonic_ns = slot.trigger_monotonic_ns;
   result.left_rect = grey_view_of(slot.left_rect);
   result.disparity = disparity;
-  result.density_percent = valid_percent(disparity);
+  result.density_percent = valid_disparity_percent(disparity);
   const std::int64_t t0_ns = monotonic_ns();
   for (StereoOutput* out : outputs_) {
     if (!out->publish(result)) ++counters_.output_failures;
