@@ -55,13 +55,13 @@ struct StereoLoopSeries {
         latency_ms(capacity),
         density_percent(capacity),
         trigger_seq(capacity) {}
-  SampleSeries
-      capture_ms;  ///< the source's next() that delivered a pair (a recording: reading its files)
-  SampleSeries rectify_ms;       ///< both views
-  SampleSeries match_ms;         ///< submit to disparity ready (DisparityStamp::match_ms; with the
-                                 ///< in-process backend it includes capturing the next pair)
-  SampleSeries publish_ms;       ///< every output
-  SampleSeries latency_ms;       ///< trigger to disparity handed on
+  SampleSeries capture_ms;  ///< the source's next() that delivered a pair: waiting for it and, for
+                            ///< a recording, reading its files
+  SampleSeries rectify_ms;  ///< both views
+  SampleSeries match_ms;    ///< submit to disparity ready (DisparityStamp::match_ms; with the
+                            ///< in-process backend it includes capturing the next pair)
+  SampleSeries publish_ms;  ///< every output
+  SampleSeries latency_ms;  ///< trigger to disparity handed on
   SampleSeries density_percent;  ///< valid disparities of each published frame
   SampleSeries trigger_seq;      ///< of each published frame, beside density_percent
 };
