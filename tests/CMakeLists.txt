@@ -4,6 +4,23 @@
 # (ctest -L LABEL); the sanitizer runs of CI pick theirs by label.
 include(GoogleTest)
 
+# The environment of the tests that render through Mesa (EGL surfaceless,
+# llvmpipe): software rendering on any host, no shader cache (the test
+# presets set both for every test as well). Mesa's driver leaves a few bytes
+# allocated when eglTerminate unloads it; LeakSanitizer sees them in
+# "<unknown module>", which no suppression can name, so the AddressSanitizer
+# build checks these tests with leak detection off.
+# NAVBOX_RENDER_TEST_ENVIRONMENT: for set_tests_properties();
+# NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED: one variable, for
+# gtest_discover_tests(PROPERTIES ENVIRONMENT), which splits a list.
+if(NAVBOX_SANITIZE)
+  set(NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED "ASAN_OPTIONS=abort_on_error=1:detect_leaks=0:strict_string_checks=1")
+else()
+  set(NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED "LIBGL_ALWAYS_SOFTWARE=1")
+endif()
+set(NAVBOX_RENDER_TEST_ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DISABLE=true"
+    "${NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED}")
+
 # navbox_test_room(<folder> <label>...): the folder's tests, labelled.
 function(navbox_test_room dir)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -1,5 +1,5 @@
-# The rendered cameras and the scenes (sim/render, sim/scenes).
-set(NAVBOX_RENDER_TEST_ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DISABLE=true")
+# The rendered cameras and the scenes (sim/render, sim/scenes), in
+# NAVBOX_RENDER_TEST_ENVIRONMENT (tests/CMakeLists.txt).
 add_executable(navbox-test-render
   test_render_geometry.cpp
   test_sensor_noise.cpp
@@ -13,7 +13,7 @@ target_compile_definitions(navbox-test-render PRIVATE NAVBOX_SCENES_DIR="${PROJE
   NAVBOX_EUROC_CAM_DIR="${NAVBOX_SHARED_DATA_DIR}/euroc/V1_01_micro/mav0")
 navbox_target_defaults(navbox-test-render)
 gtest_discover_tests(navbox-test-render DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "${NAVBOX_RENDER_TEST_ENVIRONMENT}")
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "${NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED}")
 
 # navbox-render: --help, a rendering, a refusal.
 add_test(NAME navbox-render.help COMMAND navbox-render --help)

@@ -62,7 +62,7 @@ target_compile_definitions(navbox-test-stereo-rendered PRIVATE NAVBOX_TEST_DATA_
                                                                NAVBOX_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 navbox_target_defaults(navbox-test-stereo-rendered)
 gtest_discover_tests(navbox-test-stereo-rendered DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DISABLE=true")
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "${NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED}")
 
 # navbox-test-stereo-daemon-loop: the stereo daemon's loop on scripted
 # sources and a backend that fails on command, its allocations per frame
