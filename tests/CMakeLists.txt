@@ -21,11 +21,21 @@ endif()
 set(NAVBOX_RENDER_TEST_ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DISABLE=true"
     "${NAVBOX_RENDER_TEST_ENVIRONMENT_DISCOVERED}")
 
+# navbox_label_directory(<folder> <label>...): the labels of every test of a
+# folder and of its subfolders.
+function(navbox_label_directory dir)
+  set_property(DIRECTORY ${dir} PROPERTY LABELS ${ARGN})
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdir IN LISTS subdirs)
+    navbox_label_directory(${subdir} ${ARGN})
+  endforeach()
+endfunction()
+
 # navbox_test_room(<folder> <label>...): the folder's tests, labelled.
 function(navbox_test_room dir)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
-    set_property(DIRECTORY ${dir} PROPERTY LABELS ${ARGN})
+    navbox_label_directory(${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${ARGN})
     navbox_collect_executables(${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${ARGN})
   endif()
 endfunction()
@@ -55,7 +65,7 @@ navbox_test_room(cross cross)
 
 # The UD filter's usage example (rt_core/math/examples): built and run.
 add_subdirectory(${PROJECT_SOURCE_DIR}/rt_core/math/examples ${CMAKE_CURRENT_BINARY_DIR}/examples/ud)
-set_property(DIRECTORY ${PROJECT_SOURCE_DIR}/rt_core/math/examples PROPERTY LABELS unit)
+navbox_label_directory(${PROJECT_SOURCE_DIR}/rt_core/math/examples unit)
 navbox_collect_executables(${PROJECT_SOURCE_DIR}/rt_core/math/examples unit)
 
 # navbox-tests-<label>: every executable of the label's folders.

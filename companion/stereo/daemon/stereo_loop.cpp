@@ -6,15 +6,10 @@
 #include <cstdio>
 
 #include "companion/stereo/daemon/disparity_density.hpp"
+#include "companion/stereo/source/monotonic_clock.hpp"
 
 namespace navbox::stereo {
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 double ms_since(std::int64_t t_ns, std::int64_t now_ns) { return double(now_ns - t_ns) * 1e-6; }
 

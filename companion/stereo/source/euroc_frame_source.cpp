@@ -5,14 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "companion/stereo/source/monotonic_clock.hpp"
+
 namespace navbox::stereo {
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 void sleep_until_ns(std::int64_t t_ns) {
   const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000),
