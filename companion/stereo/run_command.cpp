@@ -19,6 +19,7 @@
 #include "companion/stereo/daemon/run_report.hpp"
 #include "companion/stereo/daemon/stereo_loop.hpp"
 #include "companion/stereo/source/euroc_frame_source.hpp"
+#include "hal/linux/monotonic_deadline.hpp"
 #include "messages/loopback_config.hpp"
 
 namespace navbox::stereo {
@@ -31,12 +32,6 @@ extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relax
 int fail(const std::string& message) {
   std::fprintf(stderr, "navbox-stereo run: %s\n", message.c_str());
   return 2;
-}
-
-double monotonic_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
 /// The frame source the command line names; nullptr with what to do in
@@ -171,9 +166,9 @@ int run_run_command(const RunCommandOptions& o) {
                backend->name(), o.domain_id);
 
   const CpuTime cpu0 = process_cpu_time();
-  const double t0_s = monotonic_s();
+  const std::int64_t t0_ns = hal::linux_port::monotonic_now_ns();
   loop.run(g_stop);
-  const double wall_s = monotonic_s() - t0_s;
+  const double wall_s = double(hal::linux_port::monotonic_now_ns() - t0_ns) * 1e-9;
   const CpuTime cpu1 = process_cpu_time();
 
   RunFacts facts;

@@ -4,20 +4,11 @@
 #include <cstdio>
 #include <ctime>
 
+#include "hal/linux/monotonic_deadline.hpp"
 #include "messages/loopback_config.hpp"
 #include "messages/topics.hpp"
 
 namespace navbox::vo {
-
-namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return std::int64_t(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
-
-}  // namespace
 
 SimVoDaemon::SimVoDaemon(const VoOptions& options)
     : options_(options), source_(options.sensor, options.seed, options.line) {
@@ -124,17 +115,17 @@ void SimVoDaemon::print_stats(std::int64_t now_ns, bool final_line) {
 }
 
 int SimVoDaemon::run(const std::atomic<bool>& stop) {
-  start_ns_ = last_stats_ns_ = monotonic_ns();
+  start_ns_ = last_stats_ns_ = hal::linux_port::monotonic_now_ns();
   const auto stats_period_ns = std::int64_t(options_.stats_period_s * 1e9);
   while (!stop.load(std::memory_order_relaxed)) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(2));
     take_triggers();
     take_poses();
-    const std::int64_t now_ns = monotonic_ns();
+    const std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
     publish_ready(now_ns);
     if (now_ns - last_stats_ns_ >= stats_period_ns) print_stats(now_ns, false);
   }
-  print_stats(monotonic_ns(), true);
+  print_stats(hal::linux_port::monotonic_now_ns(), true);
   return 0;
 }
 

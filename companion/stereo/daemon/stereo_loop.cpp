@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "companion/stereo/daemon/disparity_density.hpp"
-#include "companion/stereo/source/monotonic_clock.hpp"
+#include "hal/linux/monotonic_deadline.hpp"
 
 namespace navbox::stereo {
 namespace {
@@ -45,7 +45,7 @@ StereoLoop::StereoLoop(StereoFrameSource& source, const StereoRectifier& rectifi
   for (int i = slot_count - 1; i >= 0; --i) free_slots_.push_back(i);
   in_flight_.assign(slots_.size(), -1);
   disparity_.assign(std::size_t(size_.area()), kInvalidDisparityX16);
-  start_ns_ = last_progress_ns_ = monotonic_ns();
+  start_ns_ = last_progress_ns_ = hal::linux_port::monotonic_now_ns();
 }
 
 bool StereoLoop::usable_format(const hal::ImageFrame& f) const {
@@ -63,7 +63,7 @@ void StereoLoop::drop(LossReason reason, const StereoFramePair& pair) {
 void StereoLoop::capture_and_rectify() {
   const std::int64_t timeout_ns = in_flight_count_ > 0 ? 0 : options_.source_timeout_ns;
   StereoFramePair pair;
-  const std::int64_t next_ns = monotonic_ns();
+  const std::int64_t next_ns = hal::linux_port::monotonic_now_ns();
   const FrameSourceStatus status = source_.next(timeout_ns, pair);
   switch (status) {
     case FrameSourceStatus::kTimeout:
@@ -82,7 +82,7 @@ void StereoLoop::capture_and_rectify() {
   }
   ++counters_.pairs_in;
   if (options_.max_pairs > 0 && counters_.pairs_in >= options_.max_pairs) source_ended_ = true;
-  const std::int64_t now_ns = monotonic_ns();
+  const std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
   series_.capture_ms.add(ms_since(next_ns, now_ns));
   if (last_pair_ns_ >= 0 && ms_since(last_pair_ns_, now_ns) > counters_.longest_source_gap_ms) {
     counters_.longest_source_gap_ms = ms_since(last_pair_ns_, now_ns);
@@ -124,10 +124,10 @@ void StereoLoop::capture_and_rectify() {
   const int index = free_slots_.back();
   free_slots_.pop_back();
   Slot& slot = slots_[std::size_t(index)];
-  const std::int64_t t0_ns = monotonic_ns();
+  const std::int64_t t0_ns = hal::linux_port::monotonic_now_ns();
   rectifier_.rectify_left(raw_image(pair.left), slot.left_rect);
   rectifier_.rectify_right(raw_image(pair.right), slot.right_rect);
-  series_.rectify_ms.add(ms_since(t0_ns, monotonic_ns()));
+  series_.rectify_ms.add(ms_since(t0_ns, hal::linux_port::monotonic_now_ns()));
   slot.trigger_seq = pair.left.info.trigger_seq;
   slot.exposure_start_ns = pair.left.info.exposure_start_ns;
   slot.trigger_monotonic_ns = pair.trigger_monotonic_ns;
@@ -237,11 +237,11 @@ void StereoLoop::publish(const Slot& slot, double match_ms) {
   result.left_rect = grey_view_of(slot.left_rect);
   result.disparity = disparity;
   result.density_percent = valid_disparity_percent(disparity);
-  const std::int64_t t0_ns = monotonic_ns();
+  const std::int64_t t0_ns = hal::linux_port::monotonic_now_ns();
   for (StereoOutput* out : outputs_) {
     if (!out->publish(result)) ++counters_.output_failures;
   }
-  const std::int64_t now_ns = monotonic_ns();
+  const std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
   ++counters_.pairs_out;
   series_.match_ms.add(match_ms);
   series_.publish_ms.add(ms_since(t0_ns, now_ns));
@@ -255,7 +255,7 @@ bool StereoLoop::step() {
   bool submitted = false;
   if (staged_ >= 0 && in_flight_count_ < backend_.pipeline_depth()) submitted = submit_staged();
   if (!submitted && in_flight_count_ > 0) collect_oldest();
-  const std::int64_t now_ns = monotonic_ns();
+  const std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
   if (options_.progress_period_s > 0.0 &&
       double(now_ns - last_progress_ns_) * 1e-9 >= options_.progress_period_s) {
     print_progress(now_ns, false);
@@ -269,8 +269,8 @@ void StereoLoop::run(const std::atomic<bool>& stop) {
   }
   if (stop.load(std::memory_order_relaxed)) {
     stop_source();
-    const std::int64_t end_ns = monotonic_ns() + options_.stop_drain_ns;
-    while (monotonic_ns() < end_ns && step()) {
+    const std::int64_t end_ns = hal::linux_port::monotonic_now_ns() + options_.stop_drain_ns;
+    while (hal::linux_port::monotonic_now_ns() < end_ns && step()) {
     }
     if (staged_ >= 0) {
       free_slots_.push_back(staged_);
@@ -279,7 +279,7 @@ void StereoLoop::run(const std::atomic<bool>& stop) {
     }
     forget_in_flight(LossReason::kStopped);
   }
-  if (options_.progress_period_s > 0.0) print_progress(monotonic_ns(), true);
+  if (options_.progress_period_s > 0.0) print_progress(hal::linux_port::monotonic_now_ns(), true);
 }
 
 void StereoLoop::print_progress(std::int64_t now_ns, bool final_line) {

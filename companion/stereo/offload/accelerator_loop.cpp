@@ -6,6 +6,7 @@
 #include <cerrno>
 
 #include "companion/stereo/offload/semaphore_wait.hpp"
+#include "hal/linux/monotonic_deadline.hpp"
 
 namespace navbox::stereo::offload {
 
@@ -44,11 +45,11 @@ void AcceleratorLoop::match_slot(Slot& slot) {
   control.state.store(SlotState::kMatching, std::memory_order_relaxed);
   const int w = matcher_.width_px();
   const int h = matcher_.height_px();
-  const std::int64_t start_ns = monotonic_now_ns();
+  const std::int64_t start_ns = hal::linux_port::monotonic_now_ns();
   // Views of the used top-left area only: the padding of the window never takes part.
   matcher_.match(window_view(slot.left_window, w, h), window_view(slot.right_window, w, h),
                  window_view(slot.disparity_window_x16, w, h));
-  control.card_match_ns = monotonic_now_ns() - start_ns;
+  control.card_match_ns = hal::linux_port::monotonic_now_ns() - start_ns;
   control.matched_trigger_seq = control.trigger_seq;
   control.state.store(SlotState::kMatched, std::memory_order_release);
   ++pairs_matched_;

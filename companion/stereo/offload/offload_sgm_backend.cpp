@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "companion/stereo/offload/semaphore_wait.hpp"
+#include "hal/linux/monotonic_deadline.hpp"
 
 namespace navbox::stereo {
 namespace {
@@ -104,7 +105,7 @@ std::string OffloadSgmBackend::start_accelerator() {
   RegionHeader& header = region_->header;
   const std::int64_t deadline_ns = monotonic_deadline_ns(offload_.start_timeout_ms * 1'000'000);
   for (;;) {
-    const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
+    const std::int64_t remaining_ns = deadline_ns - hal::linux_port::monotonic_now_ns();
     if (wait_semaphore(header.accelerator_ready, std::min(remaining_ns, kLivenessSliceNs)) ==
         SemaphoreWait::kPosted) {
       if (header.accelerator_state.load(std::memory_order_acquire) == AcceleratorState::kReady)
@@ -166,7 +167,7 @@ BackendStatus OffloadSgmBackend::submit(const RectifiedPair& pair) {
     return BackendStatus::kSizeMismatch;
   }
   if (!accelerator_alive()) return BackendStatus::kDown;
-  const std::int64_t submitted_ns = monotonic_now_ns();
+  const std::int64_t submitted_ns = hal::linux_port::monotonic_now_ns();
   Slot& slot = region_->slots[next_submit_slot_];
   copy_into_window(pair.left, slot.left_window);
   copy_into_window(pair.right, slot.right_window);
@@ -189,7 +190,7 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
   Slot& slot = region_->slots[next_collect_slot_];
   const std::int64_t deadline_ns = monotonic_deadline_ns(timeout_ns);
   for (;;) {
-    const std::int64_t remaining_ns = deadline_ns - monotonic_now_ns();
+    const std::int64_t remaining_ns = deadline_ns - hal::linux_port::monotonic_now_ns();
     if (wait_semaphore(slot.control.matched, std::min(remaining_ns, kLivenessSliceNs)) ==
         SemaphoreWait::kPosted) {
       break;
@@ -213,7 +214,7 @@ BackendStatus OffloadSgmBackend::collect(std::int64_t timeout_ns, DisparityStamp
                         options_.segment_max_step_px * kDisparityScale);
   stamp.trigger_seq = expected.trigger_seq;
   stamp.exposure_start_ns = expected.exposure_start_ns;
-  stamp.match_ms = static_cast<double>(monotonic_now_ns() - expected.submitted_ns) * 1e-6;
+  stamp.match_ms = static_cast<double>(hal::linux_port::monotonic_now_ns() - expected.submitted_ns) * 1e-6;
   next_collect_slot_ = (next_collect_slot_ + 1) % kSlotCount;
   --in_flight_;
   return BackendStatus::kOk;

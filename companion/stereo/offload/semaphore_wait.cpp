@@ -4,16 +4,12 @@
 #include <ctime>
 #include <limits>
 
+#include "hal/linux/monotonic_deadline.hpp"
+
 namespace navbox::stereo::offload {
 
-std::int64_t monotonic_now_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return std::int64_t{now.tv_sec} * 1'000'000'000 + now.tv_nsec;
-}
-
 std::int64_t monotonic_deadline_ns(std::int64_t timeout_ns) {
-  const std::int64_t now_ns = monotonic_now_ns();
+  const std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
   return timeout_ns > std::numeric_limits<std::int64_t>::max() - now_ns
              ? std::numeric_limits<std::int64_t>::max()
              : now_ns + timeout_ns;

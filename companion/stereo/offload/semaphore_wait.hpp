@@ -18,10 +18,8 @@ enum class SemaphoreWait {
 /// Takes one count of the semaphore, waiting up to timeout_ns (≤ 0: no wait).
 [[nodiscard]] SemaphoreWait wait_semaphore(sem_t& semaphore, std::int64_t timeout_ns);
 
-/// Nanoseconds on CLOCK_MONOTONIC.
-[[nodiscard]] std::int64_t monotonic_now_ns();
-
-/// monotonic_now_ns() + timeout_ns, saturated (a timeout of INT64_MAX waits for ever).
+/// hal::linux_port::monotonic_now_ns() + timeout_ns, saturated (a timeout of
+/// INT64_MAX waits for ever).
 [[nodiscard]] std::int64_t monotonic_deadline_ns(std::int64_t timeout_ns);
 
 }  // namespace navbox::stereo::offload

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "companion/stereo/source/monotonic_clock.hpp"
+#include "hal/linux/monotonic_deadline.hpp"
 
 namespace navbox::stereo {
 namespace {
@@ -57,7 +57,7 @@ FrameSourceStatus EurocFrameSource::next(std::int64_t timeout_ns, StereoFramePai
   error_.clear();
   const auto& pairs = dataset_.pairs();
   if (index_ >= pairs.size()) return FrameSourceStatus::kEndOfStream;
-  std::int64_t now_ns = monotonic_ns();
+  std::int64_t now_ns = hal::linux_port::monotonic_now_ns();
   if (start_ns_ < 0) start_ns_ = now_ns;
   std::int64_t trigger_ns = now_ns;
   if (pace_.mode != ReplayPace::Mode::kAsFastAsPossible) {
