@@ -21,8 +21,7 @@ SemaphoreWait wait_semaphore(sem_t& semaphore, std::int64_t timeout_ns) {
     return errno == EINTR ? SemaphoreWait::kInterrupted : SemaphoreWait::kTimeout;
   }
   const std::int64_t deadline_ns = monotonic_deadline_ns(timeout_ns);
-  const timespec deadline{static_cast<time_t>(deadline_ns / 1'000'000'000),
-                          static_cast<long>(deadline_ns % 1'000'000'000)};
+  const timespec deadline = hal::linux_port::to_timespec(deadline_ns);
   if (sem_clockwait(&semaphore, CLOCK_MONOTONIC, &deadline) == 0) return SemaphoreWait::kPosted;
   return errno == EINTR ? SemaphoreWait::kInterrupted : SemaphoreWait::kTimeout;
 }

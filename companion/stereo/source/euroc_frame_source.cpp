@@ -11,8 +11,7 @@ namespace navbox::stereo {
 namespace {
 
 void sleep_until_ns(std::int64_t t_ns) {
-  const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000),
-                    static_cast<long>(t_ns % 1'000'000'000)};
+  const timespec ts = hal::linux_port::to_timespec(t_ns);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
   }
 }
