@@ -1,6 +1,7 @@
 #Tests of the board files(hal / board, boards /) : navbox - test - board, and
 #navbox - board - check run over every folder in boards /.
-add_executable(navbox-test-board test_board_files.cpp test_board_errors.cpp test_board_host.cpp)
+add_executable(navbox-test-board test_board_files.cpp test_board_errors.cpp test_board_file_syntax.cpp
+                                 test_board_host.cpp)
 target_link_libraries(navbox-test-board PRIVATE navbox_board GTest::gtest_main)
 target_compile_definitions(navbox-test-board PRIVATE NAVBOX_BOARDS_DIR="${PROJECT_SOURCE_DIR}/boards")
 navbox_target_defaults(navbox-test-board)
