@@ -12,7 +12,7 @@ function(navbox_unit_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-navbox_unit_test(navbox-test-ud-covariance math/test_ud_covariance.cpp)
+navbox_unit_test(navbox-test-ud-covariance math/test_ud_covariance.cpp math/test_ud_prediction.cpp)
 navbox_unit_test(navbox-test-vector-update math/test_vector_update.cpp)
 navbox_unit_test(navbox-test-ud-no-alloc math/test_ud_no_alloc.cpp)
 target_link_libraries(navbox-test-ud-no-alloc PRIVATE navbox_alloc_counter)
